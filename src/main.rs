@@ -69,12 +69,18 @@ fn run(cli: Cli) -> Result<(), Diagnostic> {
                     failures.len()
                 )));
             }
+            // Anatomical ligaments are counted; their bands only when some have several.
+            let (ligaments, bands) = (model.ligament_groups().len(), model.ligaments.len());
+            let bands = if bands == ligaments {
+                String::new()
+            } else {
+                format!(" ({bands} bands)")
+            };
             println!(
-                "{}: ok ({} bones, {} muscles, {} ligaments; {} variant); nothing written",
+                "{}: ok ({} bones, {} muscles, {ligaments} ligaments{bands}; {} variant); nothing written",
                 spec.display(),
                 model.bones.len(),
                 model.muscles.len(),
-                model.ligaments.len(),
                 built.computed.variant.label()
             );
             Ok(())

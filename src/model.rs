@@ -184,7 +184,11 @@ pub enum Slack {
 
 #[derive(Debug, Clone)]
 pub struct Ligament {
+    /// The tendon's name, one band of `anatomical_ligament`.
     pub name: String,
+    /// The anatomical ligament the band belongs to: the spec's `band_of`, or
+    /// the tendon's own name for a ligament of one band.
+    pub anatomical_ligament: String,
     pub side: Side,
     pub path: Vec<Step>,
     pub stiffness_n_per_m: f64,
@@ -246,7 +250,33 @@ pub struct Muscle {
     pub source: String,
 }
 
+/// An anatomical ligament and its bands, indices into `Model::ligaments`.
+#[derive(Debug)]
+pub struct LigamentGroup<'a> {
+    pub name: &'a str,
+    /// The side of its bands: resolve makes a band's `band_of` carry the
+    /// band's own suffix, so all bands of a ligament share one side.
+    pub side: Side,
+    pub bands: Vec<usize>,
+}
+
 impl Model {
+    /// The anatomical ligaments in the order their first bands appear.
+    pub fn ligament_groups(&self) -> Vec<LigamentGroup<'_>> {
+        let mut groups: Vec<LigamentGroup> = Vec::new();
+        for (i, band) in self.ligaments.iter().enumerate() {
+            match groups.iter_mut().find(|g| g.name == band.anatomical_ligament) {
+                Some(group) => group.bands.push(i),
+                None => groups.push(LigamentGroup {
+                    name: &band.anatomical_ligament,
+                    side: band.side,
+                    bands: vec![i],
+                }),
+            }
+        }
+        groups
+    }
+
     pub fn ball_joints(&self) -> impl Iterator<Item = (usize, &str, f64)> {
         self.bones.iter().enumerate().filter_map(|(i, b)| match &b.joint {
             Joint::Ball { name, range_rad, .. } => Some((i, name.as_str(), *range_rad)),
@@ -275,5 +305,59 @@ mod tests {
         }
         // and it is still a proper rotation
         assert!((pose.mirrored().rot.quaternion().norm() - 1.0).abs() < 1e-15);
+    }
+
+    fn band(name: &str, of: &str, side: Side) -> Ligament {
+        Ligament {
+            name: name.into(),
+            anatomical_ligament: of.into(),
+            side,
+            path: Vec::new(),
+            stiffness_n_per_m: 1.0,
+            damping_n_s_per_m: 0.0,
+            slack: Slack::Factor(1.0),
+            source: "test".into(),
+        }
+    }
+
+    /// Bands need not stand together in the spec: a group collects them all
+    /// and takes the place of its first band.
+    #[test]
+    fn ligament_groups_follow_the_first_band() {
+        let model = Model {
+            name: "t".into(),
+            constants: Constants {
+                k_stress_pa: 1.0,
+                muscle_density_kg_m3: 1.0,
+                bone_density_kg_m3: 1.0,
+            },
+            repair: RepairLimits {
+                weld_tolerance_m: 0.0,
+                max_hole_edges: 0,
+            },
+            timestep_s: 0.002,
+            gravity: Vec3::zeros(),
+            reference_key: "reference".into(),
+            bones: Vec::new(),
+            sites: Vec::new(),
+            wraps: Vec::new(),
+            ligaments: vec![
+                band("gh_superior_r", "gh_r", Side::Right),
+                band("ac_r", "ac_r", Side::Right),
+                band("gh_middle_r", "gh_r", Side::Right),
+                band("gh_superior_l", "gh_l", Side::Left),
+            ],
+            muscles: Vec::new(),
+        };
+        let groups = model.ligament_groups();
+        let summary: Vec<_> = groups.iter().map(|g| (g.name, g.side, g.bands.clone())).collect();
+        assert_eq!(
+            summary,
+            [
+                ("gh_r", Side::Right, vec![0, 2]),
+                ("ac_r", Side::Right, vec![1]),
+                ("gh_l", Side::Left, vec![3]),
+            ]
+        );
     }
 }

@@ -190,7 +190,11 @@ pub struct WrapStep {
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Ligament {
+    /// The tendon's name: the ligament itself, or one band of it.
     pub name: Sp<String>,
+    /// The anatomical ligament this entry is a band of; without it the entry
+    /// is a ligament of one band, named after itself.
+    pub band_of: Option<Sp<String>>,
     pub path: Sp<Vec<Sp<PathStep>>>,
     pub stiffness_n_per_m: Option<Sp<f64>>,
     pub damping_n_s_per_m: Option<Sp<f64>>,
@@ -321,5 +325,15 @@ mod tests {
         assert!(matches!(&path[0].value, PathStep::Site(s) if s == "a"));
         assert!(matches!(&path[1].value, PathStep::Wrap(w) if w.wrap == "w"));
         assert_eq!(position(&path[2]).0, 9);
+        assert!(spec.ligaments[0].band_of.is_none());
+    }
+
+    #[test]
+    fn band_of_keeps_its_position() {
+        let text = format!("{MINIMAL}ligaments:\n  - name: l_a\n    band_of: l\n    path: [a, b]\n    source: x\n");
+        let spec = parse(&source(&text)).unwrap();
+        let band_of = spec.ligaments[0].band_of.as_ref().unwrap();
+        assert_eq!(band_of.value, "l");
+        assert_eq!(position(band_of), (9, 14));
     }
 }

@@ -490,6 +490,7 @@ impl<'a> Resolver<'a> {
                 };
                 Ok(Ligament {
                     name: l.name.value.clone(),
+                    anatomical_ligament: self.anatomical_ligament(spec, l)?,
                     side: side_of(&l.name.value),
                     path: self.path(&l.name.value, &l.path, lookup)?,
                     stiffness_n_per_m: self.non_negative(stiffness, "stiffness_n_per_m")?,
@@ -503,6 +504,34 @@ impl<'a> Resolver<'a> {
                 })
             })
             .collect()
+    }
+
+    /// The anatomical ligament entry `l` is a band of. Its name must be new:
+    /// a ligament of one band is named by its tendon and leaves `band_of` out.
+    fn anatomical_ligament(&self, spec: &parse::Spec, l: &parse::Ligament) -> Result<String> {
+        let Some(band_of) = &l.band_of else {
+            return Ok(l.name.value.clone());
+        };
+        let (name, group) = (&l.name.value, &band_of.value);
+        if group.trim().is_empty() {
+            return Err(self.err(band_of, format!("ligament `{name}`: empty `band_of`")));
+        }
+        let taken_by = if spec.muscles.iter().any(|m| &m.name.value == group) {
+            Some("muscle")
+        } else if spec.ligaments.iter().any(|other| &other.name.value == group) {
+            Some("ligament")
+        } else {
+            None
+        };
+        if let Some(kind) = taken_by {
+            return Err(self.err(
+                band_of,
+                format!(
+                    "ligament `{name}`: `band_of: {group}` is already the name of a {kind}; a ligament of several bands needs a name of its own (a ligament of one band leaves `band_of` out)"
+                ),
+            ));
+        }
+        Ok(group.clone())
     }
 
     fn muscles(
@@ -625,7 +654,9 @@ impl<'a> Resolver<'a> {
     }
 
     /// On the described side everything attached to a suffixed bone must carry
-    /// the suffix too, or its mirror image would have the same name.
+    /// the suffix too, or its mirror image would have the same name. A band
+    /// and its `band_of` carry the suffix together, so that a twin band
+    /// belongs to the twin ligament and a central band to a central one.
     fn check_suffixes(&self, spec: &parse::Spec, model: &Model, m: &Mirroring) -> Result<()> {
         let sided = |bone: usize| model.bones[bone].side == Side::Right;
         for bone in &model.bones {
@@ -713,6 +744,31 @@ impl<'a> Resolver<'a> {
                 ));
             }
         }
+        for (band, parsed) in model.ligaments.iter().zip(&spec.ligaments) {
+            let Some(band_of) = &parsed.band_of else {
+                continue;
+            };
+            let (name, group, from) = (&band.name, &band_of.value, &m.from);
+            match (band.side == Side::Right, group.ends_with(from)) {
+                (true, false) => {
+                    return Err(self.err(
+                        band_of,
+                        format!(
+                            "ligament `{name}` ends in `{from}`, so its `band_of: {group}` must end in `{from}` too: mirroring renames both for the twin"
+                        ),
+                    ))
+                }
+                (false, true) => {
+                    return Err(self.err(
+                        band_of,
+                        format!(
+                            "ligament `{name}` is central (no `{from}`), so its `band_of: {group}` must not end in `{from}`: a central band cannot belong to a mirrored ligament"
+                        ),
+                    ))
+                }
+                _ => {}
+            }
+        }
         Ok(())
     }
 }
@@ -736,6 +792,7 @@ fn all_names(spec: &parse::Spec) -> impl Iterator<Item = &Sp<String>> {
         .chain(spec.sites.iter().map(|s| &s.name))
         .chain(spec.wraps.iter().map(|w| &w.name))
         .chain(spec.ligaments.iter().map(|l| &l.name))
+        .chain(spec.ligaments.iter().filter_map(|l| l.band_of.as_ref()))
         .chain(spec.muscles.iter().map(|m| &m.name))
 }
 
@@ -879,6 +936,7 @@ fn mirror_model(mut model: Model, m: &Mirroring) -> Model {
         .filter(|l| l.side == Side::Right)
         .map(|l| Ligament {
             name: rename(&l.name),
+            anatomical_ligament: rename(&l.anatomical_ligament),
             side: Side::Left,
             path: mirror_path(&l.path),
             ..l.clone()

@@ -262,8 +262,172 @@ fn check_writes_nothing() {
         .output()
         .unwrap();
     assert!(o.status.success(), "{}", stderr(&o));
-    assert!(String::from_utf8_lossy(&o.stdout).contains("ok"));
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert!(stdout.contains("ok (3 bones, 4 muscles, 2 ligaments;"), "{stdout}");
     assert!(!p.root.join("out").exists());
+}
+
+/// SPEC with the capsule in two bands and a central ligament of two bands
+/// across the front of the trunk.
+fn banded_spec() -> String {
+    SPEC.replace(
+        "wraps:\n",
+        "  - {name: sternal_a, bone: trunk, pos: [0.1, 0, 0], source: test}
+  - {name: sternal_b, bone: trunk, pos: [0.1, 0.05, 0.05], source: test}
+  - {name: sternal_c, bone: trunk, pos: [0.1, -0.05, -0.05], source: test}
+wraps:\n",
+    )
+    .replace(
+        "  - name: capsule_r\n    path: [lig_a_r, lig_b_r]\n    source: test\n",
+        "  - name: capsule_anterior_r
+    band_of: capsule_r
+    path: [lig_a_r, lig_b_r]
+    source: test
+  - name: capsule_posterior_r
+    band_of: capsule_r
+    path: [lig_a_r, inner_r]
+    source: test
+  - name: sternal_upper
+    band_of: sternal
+    path: [sternal_a, sternal_b]
+    source: test
+  - name: sternal_lower
+    band_of: sternal
+    path: [sternal_a, sternal_c]
+    source: test
+",
+    )
+}
+
+#[test]
+fn bands_of_a_ligament_are_tendons_grouped_in_the_report() {
+    let p = Project::new(&banded_spec());
+    let o = Command::new(BIN)
+        .arg(p.spec())
+        .arg("--out")
+        .arg(p.out())
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", stderr(&o));
+    let table = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        table.contains("ligaments: side r 1 (2 bands), side l 1 (2 bands), side c 1 (2 bands)"),
+        "{table}"
+    );
+    let xml = fs::read_to_string(p.out().join("tiny.xml")).unwrap();
+    for band in [
+        "capsule_anterior_r",
+        "capsule_posterior_r",
+        "capsule_anterior_l",
+        "capsule_posterior_l",
+        "sternal_upper",
+        "sternal_lower",
+    ] {
+        assert!(xml.contains(&format!("name=\"{band}\"")), "{band} missing");
+    }
+    // The anatomical ligament is a grouping, not a tendon of its own.
+    assert!(!xml.contains("name=\"capsule_r\""));
+    let report: serde_json::Value =
+        serde_json::from_slice(&fs::read(p.out().join("tiny.report.json")).unwrap()).unwrap();
+    let ligament_of: Vec<(&str, &str)> = report["ligaments"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|l| (l["name"].as_str().unwrap(), l["ligament"].as_str().unwrap()))
+        .collect();
+    assert_eq!(
+        ligament_of,
+        [
+            ("capsule_anterior_r", "capsule_r"),
+            ("capsule_posterior_r", "capsule_r"),
+            ("sternal_upper", "sternal"),
+            ("sternal_lower", "sternal"),
+            ("capsule_anterior_l", "capsule_l"),
+            ("capsule_posterior_l", "capsule_l"),
+        ]
+    );
+    assert_eq!(
+        report["ligament_groups"],
+        serde_json::json!([
+            {"name": "capsule_r", "side": "r", "bands": ["capsule_anterior_r", "capsule_posterior_r"]},
+            {"name": "sternal", "side": "c", "bands": ["sternal_upper", "sternal_lower"]},
+            {"name": "capsule_l", "side": "l", "bands": ["capsule_anterior_l", "capsule_posterior_l"]},
+        ])
+    );
+}
+
+#[test]
+fn check_counts_ligaments_and_their_bands() {
+    let p = Project::new(&banded_spec());
+    let o = Command::new(BIN)
+        .current_dir(&p.root)
+        .args(["check", "tiny.yaml"])
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert!(o.status.success(), "{stdout}{}", stderr(&o));
+    assert!(stdout.contains("4 muscles, 3 ligaments (6 bands);"), "{stdout}");
+}
+
+#[test]
+fn bad_band_of_is_located() {
+    let spec = banded_spec();
+    let anterior = "    band_of: capsule_r\n    path: [lig_a_r, lig_b_r]";
+    let with_anterior_band_of = |band_of: &str| {
+        spec.replace(
+            anterior,
+            &format!("    band_of: {band_of}\n    path: [lig_a_r, lig_b_r]"),
+        )
+    };
+    rejects(
+        &with_anterior_band_of("capsule"),
+        &[
+            "ligament `capsule_anterior_r` ends in `_r`, so its `band_of: capsule` must end in `_r` too",
+            "tiny.yaml:34:14",
+        ],
+    );
+    rejects(
+        &spec.replace(
+            "band_of: sternal\n    path: [sternal_a, sternal_b]",
+            "band_of: sternal_r\n    path: [sternal_a, sternal_b]",
+        ),
+        &[
+            "ligament `sternal_upper` is central (no `_r`), so its `band_of: sternal_r` must not end in `_r`",
+            "tiny.yaml:42:14",
+        ],
+    );
+    rejects(
+        &with_anterior_band_of("capsule_l"),
+        &[
+            "`capsule_l` ends in `_l`, the mirrored side's suffix",
+            "tiny.yaml:34:14",
+        ],
+    );
+    rejects(
+        &with_anterior_band_of("lifter_r"),
+        &[
+            "ligament `capsule_anterior_r`: `band_of: lifter_r` is already the name of a muscle",
+            "tiny.yaml:34:14",
+        ],
+    );
+    rejects(
+        &with_anterior_band_of("capsule_posterior_r"),
+        &[
+            "ligament `capsule_anterior_r`: `band_of: capsule_posterior_r` is already the name of a ligament",
+            "tiny.yaml:34:14",
+        ],
+    );
+    rejects(
+        &with_anterior_band_of("capsule_anterior_r"),
+        &[
+            "`band_of: capsule_anterior_r` is already the name of a ligament",
+            "tiny.yaml:34:14",
+        ],
+    );
+    rejects(
+        &with_anterior_band_of("\"\""),
+        &["ligament `capsule_anterior_r`: empty `band_of`", "tiny.yaml:34:14"],
+    );
 }
 
 #[test]

@@ -5,7 +5,7 @@ use serde::Serialize;
 use crate::anatomy::Anatomy;
 use crate::compute::Computed;
 use crate::mesh::Defects;
-use crate::model::{Joint, Side};
+use crate::model::{Joint, Model, Side};
 
 #[derive(Serialize)]
 struct Report<'a> {
@@ -18,6 +18,7 @@ struct Report<'a> {
     meshes: Vec<MeshRow>,
     muscles: Vec<MuscleRow>,
     ligaments: Vec<LigamentRow>,
+    ligament_groups: Vec<LigamentGroupRow>,
     totals: Vec<SideTotal>,
     anatomy: &'a Anatomy,
 }
@@ -88,12 +89,22 @@ struct MuscleRow {
 #[derive(Serialize)]
 struct LigamentRow {
     name: String,
+    /// The anatomical ligament this tendon is a band of.
+    ligament: String,
     side: &'static str,
     length_m: f64,
     slack_length_m: f64,
     stiffness_n_per_m: f64,
     damping_n_s_per_m: f64,
     source: String,
+}
+
+/// An anatomical ligament and the tendons of its bands.
+#[derive(Serialize)]
+struct LigamentGroupRow {
+    name: String,
+    side: &'static str,
+    bands: Vec<String>,
 }
 
 #[derive(Serialize)]
@@ -179,12 +190,22 @@ pub fn json(c: &Computed, anatomy: &Anatomy, spec: &str, model_file: &str) -> Ve
         .zip(&c.ligaments)
         .map(|(l, n)| LigamentRow {
             name: l.name.clone(),
+            ligament: l.anatomical_ligament.clone(),
             side: l.side.label(),
             length_m: n.length_m,
             slack_length_m: n.slack_length_m,
             stiffness_n_per_m: l.stiffness_n_per_m,
             damping_n_s_per_m: l.damping_n_s_per_m,
             source: l.source.clone(),
+        })
+        .collect();
+    let ligament_groups = model
+        .ligament_groups()
+        .into_iter()
+        .map(|g| LigamentGroupRow {
+            name: g.name.to_string(),
+            side: g.side.label(),
+            bands: g.bands.iter().map(|&i| model.ligaments[i].name.clone()).collect(),
         })
         .collect();
     let report = Report {
@@ -201,6 +222,7 @@ pub fn json(c: &Computed, anatomy: &Anatomy, spec: &str, model_file: &str) -> Ve
         meshes,
         muscles,
         ligaments,
+        ligament_groups,
         totals: side_totals(c),
         anatomy,
     };
@@ -354,18 +376,33 @@ pub fn table(c: &Computed, model_path: &str) -> String {
         );
     }
     if !model.ligaments.is_empty() {
+        let _ = writeln!(out, "\nligaments: {}", ligament_counts(model));
         let _ = writeln!(
             out,
-            "\n{:<34} {:>9} {:>9} {:>12}",
-            "ligament", "length m", "slack m", "k N/m"
+            "{:<34} {:<34} {:>9} {:>9} {:>12}",
+            "band (tendon)", "ligament", "length m", "slack m", "k N/m"
         );
         for (l, n) in model.ligaments.iter().zip(&c.ligaments) {
             let _ = writeln!(
                 out,
-                "{:<34} {:>9.4} {:>9.4} {:>12.0}",
-                l.name, n.length_m, n.slack_length_m, l.stiffness_n_per_m
+                "{:<34} {:<34} {:>9.4} {:>9.4} {:>12.0}",
+                l.name, l.anatomical_ligament, n.length_m, n.slack_length_m, l.stiffness_n_per_m
             );
         }
     }
     out
+}
+
+/// Anatomical ligaments and their bands per side, e.g. `side r 7 (9 bands), side l 7 (9 bands)`.
+fn ligament_counts(model: &Model) -> String {
+    let groups = model.ligament_groups();
+    [Side::Right, Side::Left, Side::Center]
+        .into_iter()
+        .filter_map(|side| {
+            let of_side: Vec<_> = groups.iter().filter(|g| g.side == side).collect();
+            let bands: usize = of_side.iter().map(|g| g.bands.len()).sum();
+            (!of_side.is_empty()).then(|| format!("side {} {} ({bands} bands)", side.label(), of_side.len()))
+        })
+        .collect::<Vec<_>>()
+        .join(", ")
 }
