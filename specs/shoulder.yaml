@@ -196,12 +196,6 @@ sites:
   - {name: trapezius_ascending_insertion_r, bone: scapula_r, pos: [-0.08054, -0.014877, -0.079126], source: "WU TRP4 scapula point (tubercle at the spine root) [lifted 2.4 mm to 2 mm outside the surface]"}
   - {name: platysma_origin_r, bone: thorax, pos: [0.039745, -0.06136, 0.065728], source: "digitised: thorax.stl, anterior surface of ribs 2-3 below the clavicle midpoint (fascia over pectoralis major; no public model) [lifted 2.0 mm to 2 mm outside the surface]"}
   - {name: platysma_insertion_r, bone: clavicle_r, pos: [0.003006, 0.007411, 0.043921], source: "digitised: clavicle.stl, anterosuperior surface of the medial third, where the sheet crosses the clavicle (no public model) [lifted 2.0 mm to 2 mm outside the surface]"}
-  - {name: interclavicular_thorax_r, bone: thorax, pos: [0.007269, -0.003142, 0.002989], source: "digitised: thorax.stl, manubrium superior border at the jugular notch, 3 mm right of the midline [lifted 2.0 mm to 2 mm outside the surface]"}
-  - {name: interclavicular_clavicle_r, bone: clavicle_r, pos: [-0.003493, 0.011448, 0.002771], source: "digitised: clavicle.stl, superior-medial border of the sternal end [lifted 2.0 mm to 2 mm outside the surface]"}
-  - {name: sternoclavicular_anterior_thorax_r, bone: thorax, pos: [0.017602, -0.014238, 0.015891], source: "digitised: thorax.stl, anterior surface of the manubrium inferomedial to the clavicular notch [lifted 2.0 mm to 2 mm outside the surface]"}
-  - {name: sternoclavicular_anterior_clavicle_r, bone: clavicle_r, pos: [0.010122, -0.002142, 0.005732], source: "digitised: clavicle.stl, anterior surface of the sternal end [lifted 2.0 mm to 2 mm outside the surface]"}
-  - {name: sternoclavicular_posterior_thorax_r, bone: thorax, pos: [-0.000412, -0.013336, 0.013978], source: "digitised: thorax.stl, posterior surface of the manubrium inferomedial to the clavicular notch [lifted 2.0 mm to 2 mm outside the surface]"}
-  - {name: sternoclavicular_posterior_clavicle_r, bone: clavicle_r, pos: [-0.014731, -0.001792, 0.00426], source: "digitised: clavicle.stl, posterior surface of the sternal end [lifted 2.0 mm to 2 mm outside the surface]"}
   - {name: acromioclavicular_clavicle_r, bone: clavicle_r, pos: [-0.027288, 0.027005, 0.117301], source: "digitised: clavicle.stl, superior surface of the acromial end [lifted 2.0 mm to 2 mm outside the surface]"}
   - {name: acromioclavicular_scapula_r, bone: scapula_r, pos: [-0.015996, 0.004645, -0.00581], source: "digitised: scapula.stl, superior surface of the acromion at the medial (articular) margin [lifted 2.0 mm to 2 mm outside the surface]"}
   - {name: trapezoid_clavicle_r, bone: clavicle_r, pos: [-0.024122, 0.012216, 0.106056], source: "digitised: clavicle.stl, trapezoid line on the inferior surface of the lateral third [lifted 2.0 mm to 2 mm outside the surface]"}
@@ -209,9 +203,28 @@ sites:
   - {name: coracohumeral_scapula_r, bone: scapula_r, pos: [-0.004517, -0.024968, -0.026534], source: "digitised: scapula.stl, lateral border of the coracoid base (MS coracohum-P2 (-0.006,-0.026,-0.025) lies 3 mm off it) [lifted 2.0 mm to 2 mm outside the surface]"}
   - {name: coracohumeral_side_r, bone: humerus_r, pos: [0.02345, 0.014197, -0.009072], source: "MS LIGhh_s_ellipsoid_coracohum_1_sidesite (0.01817, 0.01067, -0.006444), moved out along the ray from the humeral_head_r centre from 23.1 mm to 30 mm (outside the sphere: only its direction counts)"}
   - {name: coracohumeral_humerus_r, bone: humerus_r, pos: [0.021195, 0.012067, -0.003011], source: "MS coracohum-P1 (greater/lesser tubercle) [lifted 1.6 mm to 2 mm outside the surface]; 25.3 mm from the humeral_head_r centre, outside the sphere"}
-  - {name: glenohumeral_scapula_r, bone: scapula_r, pos: [-0.014, -0.03, -0.019], source: "MS m_glenohum-P2 (anterior glenoid rim)"}
-  - {name: glenohumeral_side_r, bone: humerus_r, pos: [0.015796, 0.004956, -0.022601], source: "MS LIGhh_mi_ellipsoid_m_glenohum_1_sidesite (0.01146, 0.003222, -0.01556), moved out along the ray from the humeral_head_r centre from 21.6 mm to 30 mm (a side site inside the sphere would switch MuJoCo to its inside-wrap rule; outside, only its direction counts)"}
-  - {name: glenohumeral_humerus_r, bone: humerus_r, pos: [0.01482, 0.00553, -0.01679], source: "MS m_glenohum-P1 (0.016, 0.003, -0.012) (anatomical neck, lesser tubercle side) lies 21.6 mm from the humeral_head_r centre, inside the sphere; moved 5.5 mm (medially and up) to the nearest point of the anatomical-neck rim that is 2.3 mm off the bone and outside the sphere (24.9 mm from its centre)"}
+  - {name: interclavicular_thorax_r, bone: thorax, pos: [0.007075, -0.003211, 0.003000], source: "digitised: thorax.stl, manubrium superior border at the jugular notch, 3 mm right of the midline [placed 2 mm outside the surface; source point 2.2 mm from it]"}
+  - {name: interclavicular_clavicle_r, bone: clavicle_r, pos: [-0.001662, 0.011828, 0.003666], source: "digitised: clavicle.stl, superior border of the sternal end [placed 2 mm outside the surface; source point 1.0 mm from it]"}
+  - {name: sternoclavicular_anterior_thorax_r, bone: thorax, pos: [0.013154, -0.006422, 0.003040], source: "digitised: thorax.stl, anterior surface of the manubrium at the jugular notch, 3 mm right of the midline [placed 2 mm outside the surface; source point 0.0 mm from it]"}
+  - {name: sternoclavicular_anterior_superior_clavicle_r, bone: clavicle_r, pos: [0.009447, -0.008238, -0.001116], source: "digitised: clavicle.stl, anterior margin of the sternal articular surface [placed 2 mm outside the surface; source point 0.0 mm from it]"}
+  - {name: sternoclavicular_anterior_inferior_clavicle_r, bone: clavicle_r, pos: [0.004211, -0.015431, 0.014732], source: "digitised: clavicle.stl, anteroinferior margin of the sternal end [placed 2 mm outside the surface; source point 0.0 mm from it]"}
+  - {name: sternoclavicular_anterior_inferior_thorax_r, bone: thorax, pos: [0.013150, -0.021219, 0.035504], source: "digitised: thorax.stl, manubrium below the clavicular notch, at the first costal cartilage [placed 2 mm outside the surface; source point 0.0 mm from it]"}
+  - {name: sternoclavicular_posterior_thorax_r, bone: thorax, pos: [0.001934, -0.003972, 0.003284], source: "digitised: thorax.stl, posterior surface of the manubrium at the jugular notch, 3 mm right of the midline [placed 2 mm outside the surface; source point 0.6 mm from it]"}
+  - {name: sternoclavicular_posterior_superior_clavicle_r, bone: clavicle_r, pos: [-0.015973, -0.001209, 0.000156], source: "digitised: clavicle.stl, posterior margin of the sternal articular surface [placed 2 mm outside the surface; source point 0.0 mm from it]"}
+  - {name: sternoclavicular_posterior_inferior_clavicle_r, bone: clavicle_r, pos: [-0.006782, -0.013301, 0.001182], source: "digitised: clavicle.stl, posteroinferior margin of the sternal end [placed 2 mm outside the surface; source point 0.0 mm from it]"}
+  - {name: sternoclavicular_posterior_inferior_thorax_r, bone: thorax, pos: [0.005605, -0.007943, 0.033700], source: "digitised: thorax.stl, lateral lip of the clavicular notch [placed 2 mm outside the surface; source point 0.0 mm from it]"}
+  - {name: glenohumeral_superior_scapula_r, bone: scapula_r, pos: [-0.016929, -0.024198, -0.017395], source: "MS s_glenohum-P2 [placed 2 mm outside the surface; source point 3.1 mm from it]"}
+  - {name: glenohumeral_superior_side_r, bone: humerus_r, pos: [0.012720, 0.014705, -0.019854], source: "MS LIGhh_s_ellipsoid_s_glenohum_1_sidesite [moved out along the ray from the humeral_head_r centre to 30.0 mm, outside the sphere]"}
+  - {name: glenohumeral_superior_humerus_r, bone: humerus_r, pos: [0.018246, 0.011171, -0.009160], source: "MS s_glenohum-P1 [moved out along the ray from the humeral_head_r centre to 24.6 mm, outside the sphere]"}
+  - {name: glenohumeral_middle_scapula_r, bone: scapula_r, pos: [-0.014258, -0.030063, -0.019421], source: "MS m_glenohum-P2 [placed 2 mm outside the surface; source point 2.4 mm from it]"}
+  - {name: glenohumeral_middle_side_r, bone: humerus_r, pos: [0.015796, 0.004956, -0.022601], source: "MS LIGhh_mi_ellipsoid_m_glenohum_1_sidesite [moved out along the ray from the humeral_head_r centre to 30.0 mm, outside the sphere]"}
+  - {name: glenohumeral_middle_humerus_r, bone: humerus_r, pos: [0.018132, 0.003574, -0.013968], source: "MS m_glenohum-P1 [moved out along the ray from the humeral_head_r centre to 24.6 mm, outside the sphere]"}
+  - {name: glenohumeral_inferior_scapula_r, bone: scapula_r, pos: [-0.019522, -0.036089, -0.019095], source: "MS i_glenohum-P2 [placed 2 mm outside the surface; source point 1.0 mm from it]"}
+  - {name: glenohumeral_inferior_side_r, bone: humerus_r, pos: [0.012015, -0.003631, -0.025153], source: "MS i_glenohum sidesite [moved out along the ray from the humeral_head_r centre to 30.0 mm, outside the sphere]"}
+  - {name: glenohumeral_inferior_humerus_r, bone: humerus_r, pos: [0.009925, -0.003194, -0.020193], source: "MS i_glenohum-P1 [moved out along the ray from the humeral_head_r centre to 24.6 mm, outside the sphere]"}
+  - {name: glenohumeral_posterior_scapula_r, bone: scapula_r, pos: [-0.033070, -0.034347, -0.011171], source: "digitised: scapula.stl, posteroinferior glenoid rim [placed 2 mm outside the surface; source point 5.0 mm from it]"}
+  - {name: glenohumeral_posterior_side_r, bone: humerus_r, pos: [-0.020706, -0.021501, 0.008912], source: "chosen: posteroinferior of the head"}
+  - {name: glenohumeral_posterior_humerus_r, bone: humerus_r, pos: [-0.019538, -0.008302, -0.012189], source: "digitised: humerus.stl, posteroinferior anatomical neck [placed 2 mm outside the surface; source point 0.0 mm from it]"}
   - {name: elbow_tip_r, bone: humerus_r, pos: [0.0061, -0.2904, -0.0123], source: "MS ulna_r body pos in humerus_r = MoBL elbow (humeroulnar) joint centre, between the epicondyles"}
 
 wraps:
@@ -227,36 +240,67 @@ wraps:
   - {name: pectoralis_clavicular_sphere_r, bone: humerus_r, type: sphere, pos: [0.0013, -0.0038025, -0.00251178], radius: 0.0221545, source: "MS PEC1hh_ellipsoid_PECM1 (sphere)"}
   - {name: thorax_sphere_r, bone: thorax, type: sphere, pos: [-0.0386, -0.1273, 0.0709], radius: 0.08, source: "MS chest_r Thorax_ellipsoid (a sphere r 0.08 in MS; WU thorax wrap centre is the same point)"}
 
-# Ligament stiffness basis: trapezoid from Harris et al. 2000 (Am J Sports Med 28:103): intact
-# coracoclavicular complex 103 +/- 30 N/mm with no difference between conoid and trapezoid -> half.
-# The others as k = E*A/L0 with E ~ 50 MPa (secant modulus of shoulder capsule: Bigliani et al. 1992,
-# J Orthop Res 10:187, IGHL 5.5 MPa at ~11 % midsubstance strain), L0 the reference length here and A
-# an estimated cross-section, ranked as measured: posterior SC capsule > anterior (Spencer et al. 2002,
-# JSES 11:43; Dennis et al. 2000), interclavicular of little effect (Spencer 2002); coracohumeral more
-# robust than the GH bands (Burkart & Debski 2002, CORR 400:32). SC/AC/CC ligaments get 2 % slack
-# (joint play); the GH capsule bands start taut in the reference pose (slack 1.0).
-# Ligamenta glenohumeralia: one band, the MS middle GH ligament wrapped on humeral_head_r: it runs
-# between the superior and inferior bands (its scapula end is within 3 mm of the mean of the three MS
-# bands, the same mean rule as for muscles; its humerus end, moved to the anatomical-neck rim outside
-# the head sphere, within 4.3 mm) and restrains the head anteriorly over mid-range abduction.
-# The paper's table lists the coracohumeral ligament as clavicle -> scapula; anatomically it runs from
-# the coracoid base to the humeral tubercles, which is what is modelled.
+# Ligaments: the paper's 7 per side. A broad ligament is several bands (`band_of`), each a tendon,
+# because one straight band can only resist the motions that lengthen it: a ball joint needs bands on
+# opposite sides to be bounded in both directions of each axis.
+# - Ligamenta glenohumeralia: the paper's one name for the capsule; here its three classic bands
+#   from MS (superior, middle, inferior = anterior part of the IGHL complex, all anterior) plus the
+#   posterior part of the inferior band (digitised: posteroinferior glenoid rim to posteroinferior
+#   anatomical neck), without which nothing resists flexion and internal rotation. All wrap on
+#   humeral_head_r ("a sphere of the same shape as the humeral head").
+# - Sternoclavicular anterior / posterior: two bands each (superior fibres along the joint margin to
+#   the manubrium at the jugular notch, inferior fibres down to the manubrium at the first costal
+#   cartilage). About MoBL's SC centre (the medial tip of the clavicle) the interclavicular band alone
+#   cannot stop depression: its clavicle end is 14 mm from the centre and its length peaks at 3 mm of
+#   stretch; the posterior inferior band does.
+# - The paper's table lists the coracohumeral ligament as clavicle -> scapula; anatomically it runs from
+#   the coracoid base to the humeral tubercles, which is what is modelled.
+# Stiffness: trapezoid from Harris et al. 2000 (Am J Sports Med 28:103): intact coracoclavicular
+# complex 103 +/- 30 N/mm, no difference between conoid and trapezoid -> half. The others
+# k = E*A/L0 with E ~ 50 MPa (secant modulus of shoulder capsule: Bigliani et al. 1992, J Orthop Res
+# 10:187, IGHL 5.5 MPa at ~11 % strain), L0 about the reference length and A an estimated
+# cross-section, ranked as measured: posterior SC capsule >= anterior (Spencer et al. 2002, JSES 11:43;
+# Dennis et al. 2000), interclavicular of little effect (Spencer 2002); coracohumeral more robust
+# than the GH bands (Burkart & Debski 2002, CORR 400:32).
+# Slack: AC, interclavicular and the superior SC bands 2 % of joint play; the trapezoid the length
+# Debski et al. 1997 measured. The GH bands and the inferior SC bands are slack over most of the
+# range (the hanging arm's capsule is lax) and calibrated by one rule (tools/calibrate_ligament_slack.py):
+# taut 5 deg before the end of the published passive range of the motion each band is the primary
+# restraint of: CHL, SGHL, MGHL external rotation at the side 90 deg (AAOS 1965; CHL/SGHL: Harryman
+# et al. 1992, JBJS 74:53), IGHL anterior abduction 90 deg (passive GH abduction 80-100 deg, Ombregt),
+# posterior band internal rotation 70 deg (AAOS 1965), SC inferior anterior elevation 30 deg and
+# inferior posterior depression 10 deg (see shoulder_runtime.anatomy_refs). Rerun the tool after moving
+# any of their points.
 ligaments:
   - name: interclavicular_r
     path: [interclavicular_thorax_r, interclavicular_clavicle_r]
-    stiffness_n_per_m: 10000.0
+    stiffness_n_per_m: 20000.0
     slack_factor: 1.02
-    source: "Lig. interclaviculare, one per side ending on each clavicle; k = E*A/L0 = 50 MPa x 7 mm2 / 35 mm (thin band, little restraint per Spencer 2002)"
-  - name: sternoclavicular_anterior_r
-    path: [sternoclavicular_anterior_thorax_r, sternoclavicular_anterior_clavicle_r]
-    stiffness_n_per_m: 40000.0
+    source: "Lig. interclaviculare (the paper's manubrium -> clavicle), one band per side from the jugular notch to the superior border of the sternal end; k = E*A/L0 = 50 MPa x 10 mm2 / 25 mm; 2 % joint play"
+  - name: sternoclavicular_anterior_superior_r
+    band_of: sternoclavicular_anterior_r
+    path: [sternoclavicular_anterior_thorax_r, sternoclavicular_anterior_superior_clavicle_r]
+    stiffness_n_per_m: 50000.0
     slack_factor: 1.02
-    source: "Lig. sternoclaviculare anterius; k = E*A/L0 = 50 MPa x 21 mm2 / 26 mm"
-  - name: sternoclavicular_posterior_r
-    path: [sternoclavicular_posterior_thorax_r, sternoclavicular_posterior_clavicle_r]
-    stiffness_n_per_m: 60000.0
+    source: "Lig. sternoclaviculare anterius, band along the anterior margin of the joint to the front of the manubrium at the jugular notch (restrains retraction and posterior rotation); k = E*A/L0 = 50 MPa x 20 mm2 / 20 mm; 2 % joint play"
+  - name: sternoclavicular_anterior_inferior_r
+    band_of: sternoclavicular_anterior_r
+    path: [sternoclavicular_anterior_inferior_thorax_r, sternoclavicular_anterior_inferior_clavicle_r]
+    stiffness_n_per_m: 50000.0
+    slack_length_m: 0.02265
+    source: "Lig. sternoclaviculare anterius, inferior band from the anteroinferior margin of the sternal end down to the manubrium at the first costal cartilage (with no separate costoclavicular ligament in the paper's set, it is the elevation restraint); k = E*A/L0 = 50 MPa x 20 mm2 / 20 mm; slack: taut at elevation 25 deg (tools/calibrate_ligament_slack.py)"
+  - name: sternoclavicular_posterior_superior_r
+    band_of: sternoclavicular_posterior_r
+    path: [sternoclavicular_posterior_thorax_r, sternoclavicular_posterior_superior_clavicle_r]
+    stiffness_n_per_m: 50000.0
     slack_factor: 1.02
-    source: "Lig. sternoclaviculare posterius; k = E*A/L0 = 50 MPa x 27 mm2 / 23 mm (stiffest SC restraint, Spencer 2002, Dennis 2000)"
+    source: "Lig. sternoclaviculare posterius, band along the posterior margin of the joint to the back of the manubrium at the jugular notch (restrains protraction and anterior rotation); k = E*A/L0 = 50 MPa x 20 mm2 / 20 mm; 2 % joint play"
+  - name: sternoclavicular_posterior_inferior_r
+    band_of: sternoclavicular_posterior_r
+    path: [sternoclavicular_posterior_inferior_thorax_r, sternoclavicular_posterior_inferior_clavicle_r]
+    stiffness_n_per_m: 50000.0
+    slack_length_m: 0.00929
+    source: "Lig. sternoclaviculare posterius, inferior band from the posteroinferior margin of the sternal end to the lateral lip of the clavicular notch (the depression restraint about this joint centre, with the interclavicular band); k = E*A/L0 = 50 MPa x 10 mm2 / 10 mm; slack: taut at depression 5 deg (tools/calibrate_ligament_slack.py)"
   - name: acromioclavicular_r
     path: [acromioclavicular_clavicle_r, acromioclavicular_scapula_r]
     stiffness_n_per_m: 50000.0
@@ -269,14 +313,33 @@ ligaments:
     source: "Lig. trapezoideum; k = half of the intact coracoclavicular complex, 103 N/mm (Harris et al. 2000); slack length 11.5 mm = trapezoid length measured by Debski et al. 1997 (Am J Sports Med 25:858), 1.05 x its length here"
   - name: coracohumeral_r
     path: [coracohumeral_scapula_r, {wrap: humeral_head_r, sidesite: coracohumeral_side_r}, coracohumeral_humerus_r]
-    stiffness_n_per_m: 30000.0
-    slack_factor: 1.0
-    source: "Lig. coracohumerale; k = E*A/L0 = 50 MPa x 22 mm2 / 37 mm (more robust than the GH bands, Burkart & Debski 2002)"
-  - name: glenohumeral_r
-    path: [glenohumeral_scapula_r, {wrap: humeral_head_r, sidesite: glenohumeral_side_r}, glenohumeral_humerus_r]
-    stiffness_n_per_m: 22000.0
-    slack_factor: 1.0
-    source: "Ligamenta glenohumeralia as one band: MS middle GH ligament; k = E*A/L0 = 50 MPa x 10 mm2 / 22 mm"
+    stiffness_n_per_m: 40000.0
+    slack_length_m: 0.06085
+    source: "Lig. coracohumerale; k = E*A/L0 = 50 MPa x 30 mm2 / 37 mm (more robust than the GH bands, Burkart & Debski 2002); slack: taut at external rotation 85 deg (tools/calibrate_ligament_slack.py)"
+  - name: glenohumeral_superior_r
+    band_of: glenohumeral_r
+    path: [glenohumeral_superior_scapula_r, {wrap: humeral_head_r, sidesite: glenohumeral_superior_side_r}, glenohumeral_superior_humerus_r]
+    stiffness_n_per_m: 40000.0
+    slack_length_m: 0.05364
+    source: "Ligamenta glenohumeralia, superior band (MS s_glenohum_ligament); k = E*A/L0 = 50 MPa x 25 mm2 / 30 mm; slack: taut at external rotation 85 deg (tools/calibrate_ligament_slack.py)"
+  - name: glenohumeral_middle_r
+    band_of: glenohumeral_r
+    path: [glenohumeral_middle_scapula_r, {wrap: humeral_head_r, sidesite: glenohumeral_middle_side_r}, glenohumeral_middle_humerus_r]
+    stiffness_n_per_m: 40000.0
+    slack_length_m: 0.05807
+    source: "Ligamenta glenohumeralia, middle band (MS m_glenohum_ligament); k = E*A/L0 = 50 MPa x 25 mm2 / 30 mm; slack: taut at external rotation 85 deg (tools/calibrate_ligament_slack.py)"
+  - name: glenohumeral_inferior_r
+    band_of: glenohumeral_r
+    path: [glenohumeral_inferior_scapula_r, {wrap: humeral_head_r, sidesite: glenohumeral_inferior_side_r}, glenohumeral_inferior_humerus_r]
+    stiffness_n_per_m: 40000.0
+    slack_length_m: 0.04146
+    source: "Ligamenta glenohumeralia, inferior band, anterior part (MS i_glenohum_ligament); k = E*A/L0 = 50 MPa x 25 mm2 / 30 mm; slack: taut at abduction 85 deg (tools/calibrate_ligament_slack.py)"
+  - name: glenohumeral_posterior_r
+    band_of: glenohumeral_r
+    path: [glenohumeral_posterior_scapula_r, {wrap: humeral_head_r, sidesite: glenohumeral_posterior_side_r}, glenohumeral_posterior_humerus_r]
+    stiffness_n_per_m: 40000.0
+    slack_length_m: 0.03398
+    source: "Ligamenta glenohumeralia, inferior band, posterior part (digitised; MS has no posterior band); k = E*A/L0 = 50 MPa x 25 mm2 / 30 mm; slack: taut at internal rotation 65 deg (tools/calibrate_ligament_slack.py)"
 
 # paper_fmax_n: the paper's EMF table (for the report only; its pectoralis major row is the sternocostal part).
 muscles:

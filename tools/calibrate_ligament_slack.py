@@ -1,0 +1,83 @@
+"""Slack lengths for the ligament bands of specs/shoulder.yaml from published end-of-range angles.
+
+Rule (one rule for every calibrated band): a band's slack length is its length
+5 deg before the end of the published passive range of the motion it is the
+primary restraint of (the role each band has in the anatomical literature,
+given in PRIMARY with the sources in specs/shoulder.yaml). It is taut there,
+and its stiffness then stops the joint; in other motions it acts wherever its
+geometry stretches it past that length.
+
+Lengths come from the compiled model (guided hinge about the anatomical axis,
+the other joints held at the reference, shoulder_runtime.rom.locked_model),
+so they include wrapping. The slack lengths already in the model do not matter.
+
+usage: .venv/bin/python tools/calibrate_ligament_slack.py out/shoulder.xml
+prints `name: slack_length_m  (motion, angle)` for every calibrated band.
+"""
+
+from __future__ import annotations
+
+import sys
+
+import mujoco
+import numpy as np
+
+from shoulder_runtime.anatomy_frames import AXES, DIRECTIONS, axis_in_thorax, motion_name
+from shoulder_runtime.model_index import ModelIndex
+from shoulder_runtime.rom import locked_model
+
+MARGIN_DEG = 5.0
+JOINT_PLAY = 1.02  # the least slack: reference length x this factor
+
+# Band -> (joint, motion it is the primary restraint of, published end-of-range angle in deg).
+PRIMARY = {
+    "coracohumeral_r": ("glenohumeral_r", "external rotation", 90.0),
+    "glenohumeral_superior_r": ("glenohumeral_r", "external rotation", 90.0),
+    "glenohumeral_middle_r": ("glenohumeral_r", "external rotation", 90.0),
+    "glenohumeral_inferior_r": ("glenohumeral_r", "abduction", 90.0),
+    "glenohumeral_posterior_r": ("glenohumeral_r", "internal rotation", 70.0),
+    "sternoclavicular_anterior_inferior_r": ("sternoclavicular_r", "elevation", 30.0),
+    "sternoclavicular_posterior_inferior_r": ("sternoclavicular_r", "depression", 10.0),
+}
+MOTIONS = {
+    joint: {motion_name(joint, axis, direction): (axis, 1.0 if direction == "positive" else -1.0)
+            for axis in AXES for direction in DIRECTIONS}
+    for joint in {joint for joint, _, _ in PRIMARY.values()}
+}
+
+
+def band_lengths(path: str, joint: str, axis: str, signed_deg: float) -> dict[str, float]:
+    """Length of every tendon with the joint turned `signed_deg` about the anatomical axis."""
+    vector = axis_in_thorax(axis, "r")
+    model = locked_model(path, joint, vector)
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    jid = model.joint(joint).id
+    thorax = data.xmat[model.body("thorax").id].reshape(3, 3)
+    hinge_sign = float(np.sign(data.xaxis[jid] @ (thorax @ vector)))
+    data.qpos[model.jnt_qposadr[jid]] = np.radians(signed_deg) * hinge_sign
+    mujoco.mj_forward(model, data)
+    return {name: float(data.ten_length[t]) for name, t in ModelIndex.of(model).ligaments.items()}
+
+
+def calibrate(path: str) -> dict[str, tuple[float, str]]:
+    out = {}
+    for band, (joint, motion, end_deg) in PRIMARY.items():
+        axis, sign = MOTIONS[joint][motion]
+        angle = end_deg - MARGIN_DEG
+        reference = band_lengths(path, joint, axis, 0.0)[band]
+        length = band_lengths(path, joint, axis, sign * angle)[band]
+        if length > JOINT_PLAY * reference:
+            out[band] = (length, f"{motion} {angle:g} deg")
+        else:  # the motion stretches it less than the joint play: keep the play
+            out[band] = (JOINT_PLAY * reference, f"2 % joint play ({motion} {angle:g} deg stretches it less)")
+    return out
+
+
+def main() -> None:
+    for band, (slack, why) in calibrate(sys.argv[1]).items():
+        print(f"{band}: {slack:.5f}  ({why})")
+
+
+if __name__ == "__main__":
+    main()
