@@ -15,10 +15,10 @@ import numpy as np
 import pytest
 
 from shoulder_runtime import anatomy
-from shoulder_runtime.anatomy_frames import axis_in_thorax, motion_name, rotation_vector
+from shoulder_runtime.anatomy_frames import AXES, axis_in_thorax, motion_name, rotation_vector
 from shoulder_runtime.model_index import ModelIndex
 from shoulder_runtime.moment_arms import GRID_DEG, MA_AXES, Sweep, all_sweeps, sweep
-from shoulder_runtime.rom import ProbeSettings, locked_model, run_probe
+from shoulder_runtime.rom import JOINTS_R, ProbeSettings, locked_model, run_probe
 
 OUT = Path(__file__).resolve().parents[2] / "out"
 MODEL = OUT / "shoulder.xml"
@@ -112,6 +112,21 @@ def test_gh_rom_bounded_with_ligaments_and_unbounded_without(condition: str) -> 
         free = run_probe(without, "glenohumeral_r", axis, sign, FAST, condition)
         assert free.status == "unbounded", (sign, free)
         assert free.total_deg > FAST.limit_deg
+
+
+@pytest.mark.parametrize("joint", JOINTS_R)
+def test_every_joint_bounded_in_all_six_directions_by_ligaments_only(joint: str) -> None:
+    """Ligaments alone (actuators off) stop each guided probe of GH, SC and AC; without them none stops."""
+    for axis_name in AXES:
+        axis = axis_in_thorax(axis_name, "r")
+        with_lig = locked_model(_need(MODEL), joint, axis)
+        without = locked_model(_need(NO_LIGAMENTS), joint, axis)
+        for sign in (1.0, -1.0):
+            held = run_probe(with_lig, joint, axis, sign, FAST, "ligaments_only")
+            assert held.status == "bounded", (axis_name, sign, held)
+            assert held.taut and held.ligament_torque_nm == pytest.approx(FAST.torque_nm, rel=0.05)
+            free = run_probe(without, joint, axis, sign, FAST, "ligaments_only")
+            assert free.status == "unbounded", (axis_name, sign, free)
 
 
 def test_free_ball_gh_adduction_without_ligaments_keeps_growing() -> None:

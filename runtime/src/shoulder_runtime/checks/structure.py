@@ -17,6 +17,7 @@ SETTLE_STEPS = 100
 
 # What specs/shoulder.yaml must produce, whatever its report says.
 DEFAULT_SPEC = "shoulder.yaml"
+# Ligaments are counted as anatomical ligaments (the paper's 7 per side), whatever their bands.
 DEFAULT_COUNTS = {"muscles": 40, "ligaments": 14, "ball joints": 6}
 SIDES = ("r", "l")
 DEFAULT_BODIES = ["thorax"] + [f"{b}_{s}" for b in ("clavicle", "scapula", "humerus") for s in SIDES]
@@ -98,13 +99,21 @@ def _muscle_transmission_problems(model: mujoco.MjModel, index: ModelIndex) -> l
     return [f"muscles not on their own tendon: {short_list(wrong)}"] if wrong else []
 
 
+def _anatomical_ligaments_present(subject: Subject, index: ModelIndex) -> int:
+    """Anatomical ligaments (report rows grouped by `ligament`) whose every band is a model ligament."""
+    bands: dict[str, list[str]] = {}
+    for row in subject.report["ligaments"]:
+        bands.setdefault(row.get("ligament", row["name"]), []).append(row["name"])
+    return sum(all(band in index.ligaments for band in group) for group in bands.values())
+
+
 def _default_spec_problems(subject: Subject, index: ModelIndex) -> list[str]:
     expected = dict(DEFAULT_COUNTS)
     if subject.variant == "no-ligaments":
         expected["ligaments"] = 0
     found = {
         "muscles": len(index.muscles),
-        "ligaments": len(index.ligaments),
+        "ligaments": _anatomical_ligaments_present(subject, index),
         "ball joints": len(index.ball_joints),
     }
     problems = [
