@@ -24,7 +24,7 @@ import numpy as np
 
 from shoulder_runtime.anatomy_frames import AXES, DIRECTIONS, axis_in_thorax, motion_name
 from shoulder_runtime.model_index import ModelIndex
-from shoulder_runtime.rom import locked_model
+from shoulder_runtime.rom import hinge_sign, locked_model
 
 MARGIN_DEG = 5.0
 JOINT_PLAY = 1.02  # the least slack: reference length x this factor
@@ -46,18 +46,17 @@ MOTIONS = {
 }
 
 
-def band_lengths(path: str, joint: str, axis: str, signed_deg: float) -> dict[str, float]:
-    """Length of every tendon with the joint turned `signed_deg` about the anatomical axis."""
+def band_lengths(path: str, joint: str, axis: str, signed_deg: float) -> tuple[dict[str, float], dict[str, float]]:
+    """Every ligament's length at the reference and with the joint turned `signed_deg` about the axis."""
     vector = axis_in_thorax(axis, "r")
     model = locked_model(path, joint, vector)
     data = mujoco.MjData(model)
+    ligaments = ModelIndex.of(model).ligaments
     mujoco.mj_forward(model, data)
-    jid = model.joint(joint).id
-    thorax = data.xmat[model.body("thorax").id].reshape(3, 3)
-    hinge_sign = float(np.sign(data.xaxis[jid] @ (thorax @ vector)))
-    data.qpos[model.jnt_qposadr[jid]] = np.radians(signed_deg) * hinge_sign
+    reference = {name: float(data.ten_length[t]) for name, t in ligaments.items()}
+    data.qpos[model.jnt_qposadr[model.joint(joint).id]] = np.radians(signed_deg) * hinge_sign(model, data, joint, vector)
     mujoco.mj_forward(model, data)
-    return {name: float(data.ten_length[t]) for name, t in ModelIndex.of(model).ligaments.items()}
+    return reference, {name: float(data.ten_length[t]) for name, t in ligaments.items()}
 
 
 def calibrate(path: str) -> dict[str, tuple[float, str]]:
@@ -65,8 +64,8 @@ def calibrate(path: str) -> dict[str, tuple[float, str]]:
     for band, (joint, motion, end_deg) in PRIMARY.items():
         axis, sign = MOTIONS[joint][motion]
         angle = end_deg - MARGIN_DEG
-        reference = band_lengths(path, joint, axis, 0.0)[band]
-        length = band_lengths(path, joint, axis, sign * angle)[band]
+        references, lengths = band_lengths(path, joint, axis, sign * angle)
+        reference, length = references[band], lengths[band]
         if length > JOINT_PLAY * reference:
             out[band] = (length, f"{motion} {angle:g} deg")
         else:  # the motion stretches it less than the joint play: keep the play

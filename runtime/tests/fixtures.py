@@ -207,9 +207,13 @@ def write_fixture(dest: Path, variant: str = "default") -> Path:
             for n, p in MUSCLES.items()
         ],
         "ligaments": [
-            {"name": LIGAMENT["name"], "side": "r", "length_m": reference[LIGAMENT["name"]],
+            {"name": LIGAMENT["name"], "ligament": LIGAMENT["name"], "side": "r",
+             "length_m": reference[LIGAMENT["name"]],
              "slack_length_m": slack, "stiffness_n_per_m": LIGAMENT["stiffness_n_per_m"],
              "damping_n_s_per_m": LIGAMENT["damping_n_s_per_m"]}
+        ] if with_ligament else [],
+        "ligament_groups": [
+            {"name": LIGAMENT["name"], "side": "r", "bands": [LIGAMENT["name"]]}
         ] if with_ligament else [],
     }
     model_path.with_suffix(".report.json").write_text(json.dumps(report, indent=2))

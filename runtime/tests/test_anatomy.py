@@ -7,6 +7,7 @@ builds it first); the fixture-model tests always run.
 from __future__ import annotations
 
 import csv
+import importlib.util
 import json
 from pathlib import Path
 
@@ -20,7 +21,8 @@ from shoulder_runtime.model_index import ModelIndex
 from shoulder_runtime.moment_arms import GRID_DEG, MA_AXES, Sweep, all_sweeps, sweep
 from shoulder_runtime.rom import JOINTS_R, ProbeSettings, locked_model, run_probe
 
-OUT = Path(__file__).resolve().parents[2] / "out"
+ROOT = Path(__file__).resolve().parents[2]
+OUT = ROOT / "out"
 MODEL = OUT / "shoulder.xml"
 NO_LIGAMENTS = OUT / "shoulder-no-ligaments.xml"
 # Shorter than the CLI's 10 s: the GH probes settle within ~3 s or pass 170 deg within ~2 s.
@@ -127,6 +129,19 @@ def test_every_joint_bounded_in_all_six_directions_by_ligaments_only(joint: str)
             assert held.taut and held.ligament_torque_nm == pytest.approx(FAST.torque_nm, rel=0.05)
             free = run_probe(without, joint, axis, sign, FAST, "ligaments_only")
             assert free.status == "unbounded", (axis_name, sign, free)
+
+
+def test_calibrated_slack_lengths_in_the_spec_are_current() -> None:
+    """The spec's calibrated slack lengths equal what tools/calibrate_ligament_slack.py gives now,
+    so moving a band's points without rerunning the tool fails here."""
+    tool = importlib.util.spec_from_file_location("calibrate", ROOT / "tools" / "calibrate_ligament_slack.py")
+    calibrate = importlib.util.module_from_spec(tool)
+    tool.loader.exec_module(calibrate)
+    model = _need(MODEL)
+    in_spec = {row["name"]: row["slack_length_m"]
+               for row in json.loads(model.with_suffix(".report.json").read_text())["ligaments"]}
+    for band, (slack, why) in calibrate.calibrate(str(model)).items():
+        assert in_spec[band] == pytest.approx(slack, abs=1e-5), (band, why)
 
 
 def test_free_ball_gh_adduction_without_ligaments_keeps_growing() -> None:

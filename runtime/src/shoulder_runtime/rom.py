@@ -144,6 +144,12 @@ def locked_model(
     return model
 
 
+def hinge_sign(model: mujoco.MjModel, data: mujoco.MjData, joint: str, axis_thorax: np.ndarray) -> float:
+    """+1 or -1: a guided hinge's axis is the probed thorax-frame axis up to this sign (positions computed)."""
+    axis_world = thorax_rotation(model, data) @ np.asarray(axis_thorax, float)
+    return float(np.sign(data.xaxis[model.joint(joint).id] @ axis_world))
+
+
 def _taut_ligaments(model: mujoco.MjModel, data: mujoco.MjData, index: ModelIndex) -> dict:
     taut = {}
     for name, tendon in index.ligaments.items():
@@ -189,15 +195,14 @@ def _simulate(
     reference = data.xmat[body].reshape(3, 3).copy()
     torque_world = thorax @ direction * settings.torque_nm
     if hinge:
-        # Hinge axis (world) must be the probed axis, up to sign.
-        hinge_sign = float(np.sign(data.xaxis[jid] @ (thorax @ direction)))
+        sign = hinge_sign(model, data, joint, direction)
     index = ModelIndex.of(model)
     axis_world = thorax @ direction
 
     def opposing(generalised: np.ndarray) -> float:
         """Component about the probed axis, positive when it opposes the probe."""
         if hinge:
-            return float(-hinge_sign * generalised[dof])
+            return float(-sign * generalised[dof])
         return float(-(data.xmat[body].reshape(3, 3) @ generalised[dof : dof + 3]) @ axis_world)
 
     peak = 0.0
@@ -208,7 +213,7 @@ def _simulate(
     for _ in range(int(np.ceil(settings.max_s / dt))):
         scale = min(1.0, data.time / settings.ramp_s) if settings.ramp_s > 0 else 1.0
         if hinge:
-            data.qfrc_applied[dof] = hinge_sign * settings.torque_nm * scale
+            data.qfrc_applied[dof] = sign * settings.torque_nm * scale
         else:
             rot = data.xmat[body].reshape(3, 3)
             data.qfrc_applied[dof : dof + 3] = rot.T @ torque_world * scale
@@ -230,7 +235,7 @@ def _simulate(
                 break
     angle = float(np.degrees(vector @ direction))
     if hinge:
-        angle = float(np.degrees(data.qpos[model.jnt_qposadr[jid]]) * hinge_sign)
+        angle = float(np.degrees(data.qpos[model.jnt_qposadr[jid]]) * sign)
     return ProbeResult(status, angle, total, float(data.time), _taut_ligaments(model, data, index),
                        opposing(data.qfrc_spring), peak, opposing(data.qfrc_actuator))
 

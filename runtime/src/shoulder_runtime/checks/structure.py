@@ -100,11 +100,9 @@ def _muscle_transmission_problems(model: mujoco.MjModel, index: ModelIndex) -> l
 
 
 def _anatomical_ligaments_present(subject: Subject, index: ModelIndex) -> int:
-    """Anatomical ligaments (report rows grouped by `ligament`) whose every band is a model ligament."""
-    bands: dict[str, list[str]] = {}
-    for row in subject.report["ligaments"]:
-        bands.setdefault(row.get("ligament", row["name"]), []).append(row["name"])
-    return sum(all(band in index.ligaments for band in group) for group in bands.values())
+    """Anatomical ligaments of the report whose every band is a ligament of the model."""
+    groups = subject.report["ligament_groups"]
+    return sum(all(band in index.ligaments for band in group["bands"]) for group in groups)
 
 
 def _default_spec_problems(subject: Subject, index: ModelIndex) -> list[str]:
