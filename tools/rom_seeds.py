@@ -2,12 +2,12 @@
 """ROM runs of shoulder-experiments, one per settings x direction x seed, with planner overrides, as JSON lines;
 and the comparison of two named planners' means over the seeds both ran.
 
-Each run is rom_jobs' job (experiments.cli.stepped_targets, the settings' stages and hold) on one protocol, with
-the settings' trial planner (experiments.cli.experiment_planner) changed by --planner; the settled elevation of a
-stage is the mean over the last 30 % of its hold, as rom_protocol reads it, and the ROM the highest stage.
+Each run is rom_jobs' job (experiments.cli.rom_job: the settings' stages and holds) on one protocol, with the
+settings' trial planner (experiments.cli.experiment_planner) changed by --planner; the settled elevation of a stage
+is read as rom_protocol reads it (experiments.cli.rom_settled_windows) and the ROM is the highest stage.
 Runs are sequential in this process (2 rollout threads), so their numbers are those of `--workers 1`.
---angles and --hold replace the settings' stages and hold (for every direction asked), e.g. to tell the effect of
-the step size from that of the hold time.
+--angles, --hold and --final-hold replace the settings' stages and holds (for every direction asked), e.g. to tell
+the effect of the step size from that of the hold time.
 
     .venv/bin/python tools/rom_seeds.py run out/shoulder.xml --name baseline --seeds 0 1 2 --log rows.jsonl
     .venv/bin/python tools/rom_seeds.py run out/shoulder.xml --name h024 --planner '{"horizon_s": 0.24}' ...
@@ -22,49 +22,47 @@ import json
 import sys
 import time
 from collections import defaultdict
-from functools import partial
 from pathlib import Path
 
 import numpy as np
 from scipy import stats
 
-from shoulder_runtime.control.metrics import replay, window
+from shoulder_runtime.control.metrics import replay
 from shoulder_runtime.experiments import cli
-from shoulder_runtime.experiments.jobs import Job, execute
+from shoulder_runtime.experiments.jobs import execute
 from shoulder_runtime.model.report import report_beside
 from shoulder_runtime.control.planner import load_model
 from shoulder_runtime.model.skeleton import Skeleton
 
 SETTINGS = {"quick": cli.QUICK, "full": cli.FULL, "smoke": cli.SMOKE}
-SETTLED_FROM = 0.7  # a stage's settled window starts this far into its hold (experiments.cli.rom_protocol)
 
 
 def run_rows(model_path: Path, name: str, overrides: dict, settings: list[str], directions: list[str],
-             seeds: list[int], protocol: str, angles: list[float] | None = None, hold: float | None = None):
-    """Yield one row per run: stages and hold, settled elevation per stage (deg), ROM, wall time."""
+             seeds: list[int], protocol: str, angles: list[float] | None = None, hold: float | None = None,
+             final_hold: float | None = None):
+    """Yield one row per run: stages and holds, settled elevation per stage (deg), ROM, wall time."""
     report = report_beside(model_path)
     model = load_model(model_path, report)
     skeleton = Skeleton.of(model, report)
     side = skeleton.sides[0]
     models = {"estimated": model_path}
     for key in settings:
-        chosen = SETTINGS[key]
+        chosen = dataclasses.replace(SETTINGS[key], rom_hold_s=hold or SETTINGS[key].rom_hold_s,
+                                     rom_final_hold_s=final_hold or SETTINGS[key].rom_final_hold_s)
         planner = dataclasses.replace(cli.experiment_planner(chosen), **overrides)
         for direction in directions:
             stages = tuple(angles) if angles else chosen.rom_angles[direction]
-            held = hold or chosen.rom_hold_s
             for seed in seeds:
-                job = Job(f"rom {protocol} {direction}", "estimated",
-                          partial(cli.stepped_targets, side=side, direction=direction, angles=stages, hold_s=held,
-                                  protocol=protocol), held * len(stages), seed=seed)
+                job = cli.rom_job(side, direction, stages, chosen, protocol, seed=seed)
                 start = time.perf_counter()
                 run = execute(job, models, planner).run
                 wall = time.perf_counter() - start
                 elevation = np.array(replay(model, run.qpos, lambda d: skeleton.elevation_deg(d, side)))
-                settled = [float(elevation[window(run.times, (i + SETTLED_FROM) * held, (i + 1) * held)].mean())
-                           for i in range(len(stages))]
-                yield {"name": name, "planner": overrides, "settings": key, "direction": direction, "seed": seed,
-                       "protocol": protocol, "angles": list(stages), "hold_s": held, "settled": settled,
+                windows = cli.rom_settled_windows(run.times, len(stages), chosen.rom_hold_s, chosen.rom_final_hold_s)
+                settled = [float(elevation[w].mean()) for w in windows]
+                yield {"name": name, "planner": overrides, "settings": key,
+                       "direction": direction, "seed": seed, "protocol": protocol, "angles": list(stages),
+                       "hold_s": chosen.rom_hold_s, "final_hold_s": chosen.rom_final_hold_s, "settled": settled,
                        "rom": max(settled), "wall_s": wall}
 
 
@@ -95,13 +93,15 @@ def main(argv: list[str] | None = None) -> int:
     run = commands.add_parser("run")
     run.add_argument("model", type=Path)
     run.add_argument("--name", required=True)
-    run.add_argument("--planner", type=json.loads, default={}, help="PlannerConfig overrides (JSON)")
+    run.add_argument("--planner", type=json.loads, default={},
+                     help="PlannerConfig changes (JSON) over the experiments' planner")
     run.add_argument("--settings", nargs="+", choices=list(SETTINGS), default=["quick", "full"])
     run.add_argument("--directions", nargs="+", default=["flexion", "abduction", "extension"])
     run.add_argument("--seeds", nargs="+", type=int, default=[0, 1, 2])
     run.add_argument("--protocol", choices=list(cli.ROM_PROTOCOLS), default=cli.ROM_JUDGED_ON)
     run.add_argument("--angles", type=float, nargs="+", default=None, help="stage elevations (deg) instead of the settings'")
     run.add_argument("--hold", type=float, default=None, help="seconds per stage instead of the settings'")
+    run.add_argument("--final-hold", type=float, default=None, help="seconds at the last stage instead of the settings'")
     run.add_argument("--log", type=Path, required=True, help="JSON lines, appended")
     versus = commands.add_parser("compare")
     versus.add_argument("log", type=Path)
@@ -110,7 +110,7 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     if args.command == "run":
         for row in run_rows(args.model, args.name, args.planner, args.settings, args.directions, args.seeds,
-                            args.protocol, args.angles, args.hold):
+                            args.protocol, args.angles, args.hold, args.final_hold):
             with args.log.open("a") as log:
                 log.write(json.dumps(row) + "\n")
             print(f"{row['settings']} {row['direction']} seed {row['seed']}: ROM {row['rom']:.1f} deg "

@@ -101,6 +101,20 @@ def test_experiment_trials_differ_by_seed_and_repeat_with_it(models: dict[str, P
     assert np.array_equal(first, qpos(0))
 
 
+def test_rom_runs_hold_the_last_stage_longer_and_settle_over_each_holds_last_share() -> None:
+    assert experiments.rom_stage_bounds(3, 0.5, 1.5) == [(0.0, 0.5), (0.5, 1.0), (1.0, 2.5)]
+    times = np.arange(0.0, 2.5, 0.002)
+    windows = experiments.rom_settled_windows(times, 3, 0.5, 1.5)
+    share = experiments.ROM_SETTLED_SHARE
+    for (start, end), settled in zip(experiments.rom_stage_bounds(3, 0.5, 1.5), windows):
+        inside = times[settled]
+        assert inside.min() == pytest.approx(end - share * (end - start), abs=0.002) and inside.max() < end
+    side = "r"
+    job = experiments.rom_job(side, "flexion", (30.0, 60.0), experiments.QUICK, "shoulder", seed=3)
+    assert job.seconds == pytest.approx(experiments.QUICK.rom_hold_s + experiments.QUICK.rom_final_hold_s)
+    assert job.seed == 3 and job.label == "rom shoulder flexion 4"
+
+
 @pytest.mark.parametrize("method", METHODS)
 def test_every_planner_method_runs_and_moves_toward_the_target(models: dict[str, Path], method: str) -> None:
     model, skeleton, data = loaded(models["default"])
@@ -146,9 +160,10 @@ def test_experiments_reject_no_workers_and_missing_models_as_input(models: dict[
 METRIC_KEYS = [
     "tracking.rms_error_m", "tracking.final_error_m", "tracking.realtime_factor",
     # the ROM of both target protocols, and which one the goal is judged on
-    *(f"rom_deg.{protocol}.{direction}" for protocol in ("fixed", "shoulder")
-      for direction in ("abduction", "flexion", "extension")),
-    "rom_deg.judged_on", "rom_deg.judged_because",
+    *(f"rom_deg.{protocol}.{direction}{part}" for protocol in ("fixed", "shoulder")
+      for direction in ("abduction", "flexion", "extension") for part in ("", "_std", "_trials")),
+    "rom_deg.trials",
+    "rom_deg.judged_on", "rom_deg.judged_because", "rom_deg.hold_s", "rom_deg.final_hold_s",
     "ligaments.with.scapula_spine_distance_m", "ligaments.without.scapula_spine_distance_m",
     "ligaments.with.oscillation_deg", "ligaments.without.oscillation_deg",
     "max_force.estimated.muscles_over_1", "max_force.averaged.muscles_over_1",
@@ -197,6 +212,10 @@ def test_experiments_write_every_metric_figure_and_the_report(models: dict[str, 
     assert metrics["rom_deg"]["judged_on"] in experiments.ROM_PROTOCOLS
     for protocol in experiments.ROM_PROTOCOLS:
         rom = metrics["rom_deg"][protocol]
+        for direction in rom["stages"]:  # the ROM is the trials' mean, each trial's its highest settled stage
+            trials = rom[f"{direction}_trials"]
+            assert len(trials) == experiments.SMOKE.trials and rom[direction] == pytest.approx(np.mean(trials))
+        assert max(s["settled_deg"] for s in rom["stages"]["flexion"]) == rom["flexion_trials"][0]
         for stages in rom["stages"].values():  # what each stage's elevation is made of
             for stage in stages:
                 assert stage["tip_error_m"] >= 0.0 and len(stage["gh_centre_shift_m"]) == 3

@@ -40,7 +40,9 @@ def test_angles_and_hold_replace_the_settings_stages(tmp_path) -> None:
     rs = tool("rom_seeds")
     log = tmp_path / "rows.jsonl"
     assert rs.main(["run", str(built("shoulder.xml")), "--name", "steps", "--settings", "smoke", "--directions",
-                    "flexion", "--seeds", "0", "--angles", "30", "60", "--hold", "0.2", "--log", str(log)]) == 0
+                    "flexion", "--seeds", "0", "--angles", "30", "60", "--hold", "0.2", "--final-hold", "0.4",
+                    "--log", str(log)]) == 0
     (row,) = [json.loads(line) for line in log.read_text().splitlines()]
-    assert row["angles"] == [30.0, 60.0] and row["hold_s"] == 0.2 and len(row["settled"]) == 2
+    assert row["angles"] == [30.0, 60.0] and row["hold_s"] == 0.2 and row["final_hold_s"] == 0.4
+    assert len(row["settled"]) == 2
     assert row["settled"][1] > row["settled"][0]  # the second, higher stage raises the arm further

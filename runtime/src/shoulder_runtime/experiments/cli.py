@@ -83,7 +83,8 @@ class Settings:
     static_s: float  # static target run length
     raise_s: float  # semicircle run length: the 1 s raise, then a hold
     rom_angles: dict[str, tuple[float, ...]]  # target elevations stepped through, degrees
-    rom_hold_s: float  # time at each target elevation
+    rom_hold_s: float  # time at each target elevation but the last
+    rom_final_hold_s: float  # time at the last, the end of the range asked for
     trials: int  # seeds per condition (ligaments, Fmax model, rhythm)
     rhythm_raise_s: float  # rest to 180 deg target elevation
     rhythm_hold_s: float  # then held this long
@@ -92,22 +93,35 @@ class Settings:
 
 ROM_STAGES_DEG = {"abduction": (30, 60, 90, 120, 150, 180), "flexion": (30, 60, 90, 120, 150, 180),
                   "extension": (15, 30, 45, 60, 75)}
-FULL = Settings("full", 3.0, 3.0, ROM_STAGES_DEG, 0.8, 8, 4.0, 0.5)
-# The quick run steps the ROM targets through the full run's stages, held shorter. With 60 deg steps (60, 120, 180)
+# The last ROM stage (180 / 180 / 75 deg) asks for the end of the range, which a clinical active ROM does not
+# time-limit: it is held three stage holds (declared before the session 10 comparison below; with TRIAL_PLANNER it
+# changed no direction's mean over seeds 30-37 by more than 1.9 deg, p >= 0.19, while the 0.24 s planners climbed on
+# through it). A ROM is taken per trial (seed), `trials` of them: single runs split between two outcomes.
+FULL = Settings("full", static_s=3.0, raise_s=3.0, rom_angles=ROM_STAGES_DEG, rom_hold_s=0.8, rom_final_hold_s=2.4,
+                trials=8, rhythm_raise_s=4.0, rhythm_hold_s=0.5)
+# The quick run steps the ROM targets through the full run's stages, held shorter, over fewer trials. With 60 deg steps (60, 120, 180)
 # the target's jump itself decided the flexion ROM: on seeds 0-14, 4 of 15 quick runs stalled at 102-114 deg (a
 # scapula slid forward at the 60 -> 120 step tightens the posterior capsule, about 900 N against 16-17 N m), none
 # of the full run's; over seeds 0-9, 30 deg steps held 0.6 s gave 154.2 +- 2.4 deg, none stalled, against 137.4 +-
 # 26.9, and the full run 157.8 +- 5.3 (session 9, main e2be9ff: `tools/rom_seeds.py run out/shoulder.xml --settings
 # quick --directions flexion --seeds 0 1 2 3 4 5 6 7 8 9 --angles 30 60 90 120 150 180 --hold 0.6`).
-QUICK = Settings("quick", 1.5, 2.0, ROM_STAGES_DEG, 0.6, 3, 2.0, 0.3)
+QUICK = Settings("quick", static_s=1.5, raise_s=2.0, rom_angles=ROM_STAGES_DEG, rom_hold_s=0.6, rom_final_hold_s=1.8,
+                 trials=3, rhythm_raise_s=2.0, rhythm_hold_s=0.3)
 # Only for tests: every key and figure, numbers meaningless.
-SMOKE = Settings("smoke", 0.3, 1.5, {"abduction": (90,), "flexion": (90,), "extension": (45,)}, 0.3, 2, 0.6, 0.1,
-                 {"horizon_s": 0.1})
+SMOKE = Settings("smoke", static_s=0.3, raise_s=1.5, rom_angles={"abduction": (90,), "flexion": (90,), "extension": (45,)},
+                 rom_hold_s=0.3, rom_final_hold_s=0.3, trials=2, rhythm_raise_s=0.6, rhythm_hold_s=0.1,
+                 planner={"horizon_s": 0.1})
 # The default (gradient) planner is deterministic: its trials would be one run repeated. With
 # noisy copies of the nominal tried beside the line search, each seeded by its trial, the trials
 # are independent samples of the controller (4: the planner's documented setting, 16 % more rollouts).
 # They share their start until a noisy trial first beats the line search (0.6-0.7 s into the raise).
 TRIAL_PLANNER = {"method": "gradient", "explore": 4}
+# The ROM runs use it too. Planners with a horizon that spans the girdle's motion (0.24 s, two knots, held or linear)
+# were compared with it under a pre-registered rule (session 10, seeds 30-37, `shoulder` targets, the stages held as
+# below; tools/rom_seeds.py): flexion rose in quick (+16.1 deg held, p 0.004; +13.0 linear, p 0.001) but not
+# significantly in full (+6.4, p 0.26; +6.2, p 0.15; each planner's trials split between 177-180 deg and 146-165),
+# so neither was adopted.
+ROM_SETTLED_SHARE = 0.3  # a stage's settled elevation is the mean over this last share of its hold
 PAPER = {"rom_deg": {"abduction": 180.0, "flexion": 180.0, "extension": 50.0}}
 
 
@@ -296,31 +310,59 @@ def settled_posture(model: mujoco.MjModel, skeleton: Skeleton, run: Run, mask: n
             | {"gh_centre_shift_m": shift.tolist(), "target_elevation_from_gh_deg": float(np.mean(reach))})
 
 
+def rom_stage_bounds(stages: int, hold_s: float, final_hold_s: float) -> list[tuple[float, float]]:
+    """(start, end) of each stage of a ROM run (s): every stage held hold_s, the last final_hold_s."""
+    starts = [i * hold_s for i in range(stages)]
+    return [(start, start + (final_hold_s if i == stages - 1 else hold_s)) for i, start in enumerate(starts)]
+
+
+def rom_settled_windows(times: np.ndarray, stages: int, hold_s: float, final_hold_s: float) -> list[np.ndarray]:
+    """Each stage's settled window: the last ROM_SETTLED_SHARE of its hold."""
+    return [window(times, end - ROM_SETTLED_SHARE * (end - start), end)
+            for start, end in rom_stage_bounds(stages, hold_s, final_hold_s)]
+
+
+def rom_job(side: str, direction: str, angles: tuple[float, ...], settings: Settings, protocol: str,
+            seed: int | None = None) -> Job:
+    """One ROM run: `side` stepped through `angles` in `direction` on `protocol`'s targets."""
+    hold, final = settings.rom_hold_s, settings.rom_final_hold_s
+    trial = "" if seed is None else f" {seed + 1}"  # trials are numbered from 1, as the other experiments' runs
+    return Job(f"rom {protocol} {direction}{trial}", "estimated",
+               partial(stepped_targets, side=side, direction=direction, angles=angles, hold_s=hold,
+                       protocol=protocol),
+               rom_stage_bounds(len(angles), hold, final)[-1][1], seed=seed)
+
+
 def rom_jobs(ctx: Context) -> dict[Hashable, Job]:
+    """`trials` seeds per protocol and direction: one run's ROM depends on where its planner's noise took the girdle."""
     side = ctx.skeleton("estimated").sides[0]
-    hold = ctx.settings.rom_hold_s
-    return {(protocol, direction): Job(f"rom {protocol} {direction}", "estimated",
-                                       partial(stepped_targets, side=side, direction=direction, angles=angles,
-                                               hold_s=hold, protocol=protocol),
-                                       hold * len(angles))
-            for protocol in ROM_PROTOCOLS for direction, angles in ctx.settings.rom_angles.items()}
+    return {(protocol, direction, trial): rom_job(side, direction, angles, ctx.settings, protocol, seed=trial)
+            for protocol in ROM_PROTOCOLS for direction, angles in ctx.settings.rom_angles.items()
+            for trial in range(ctx.settings.trials)}
+
+
+def rom_settled(model: mujoco.MjModel, skeleton: Skeleton, run: Run, stages: int, settings: Settings, side: str
+                ) -> tuple[np.ndarray, list[np.ndarray], list[float]]:
+    """A ROM run's elevation at every step, its stages' settled windows and their mean elevations (deg)."""
+    elevation = np.array(replay(model, run.qpos, lambda d: skeleton.elevation_deg(d, side)))
+    windows = rom_settled_windows(run.times, stages, settings.rom_hold_s, settings.rom_final_hold_s)
+    return elevation, windows, [float(elevation[w].mean()) for w in windows]
 
 
 def rom_protocol(ctx: Context, runs: Runs, protocol: str) -> dict[str, Any]:
-    """Settled elevation per direction of one protocol's runs, what each stage is made of, the GH torques at the
-    most elevated stage, and its figures."""
+    """Per direction of one protocol, the ROM (highest settled stage) of every trial with their mean and sd; what
+    the first trial's stages are made of, its GH torques at the most elevated stage, and its figures."""
     model, skeleton, _ = ctx.load("estimated")
     side = skeleton.sides[0]
-    hold = ctx.settings.rom_hold_s
     rom, stages, series, images, balance = {}, {}, {}, {}, {}
     with Snapshots(model, skeleton) as shots:
         for direction, angles in ctx.settings.rom_angles.items():
-            run = runs[protocol, direction]
-            elevation = np.array(replay(model, run.qpos, lambda d: skeleton.elevation_deg(d, side)))
-            windows = [window(run.times, (i + 0.7) * hold, (i + 1) * hold) for i in range(len(angles))]
-            settled = [float(elevation[w].mean()) for w in windows]
+            trials = [rom_settled(model, skeleton, runs[protocol, direction, trial], len(angles), ctx.settings, side)
+                      for trial in range(ctx.settings.trials)]
+            rom[f"{direction}_trials"] = [max(settled) for _, _, settled in trials]
+            rom[direction], rom[f"{direction}_std"] = stats.mean_sd(rom[f"{direction}_trials"])
+            run, (elevation, windows, settled) = runs[protocol, direction, 0], trials[0]
             best = int(np.argmax(settled))
-            rom[direction] = settled[best]
             stages[direction] = [{"target_deg": float(a), "settled_deg": s} | settled_posture(model, skeleton, run, w, side)
                                  for a, s, w in zip(angles, settled, windows)]
             series[direction] = (run.times, elevation)
@@ -328,22 +370,23 @@ def rom_protocol(ctx: Context, runs: Runs, protocol: str) -> dict[str, Any]:
             balance[direction] = {"target_deg": float(angles[best])} | gh_balance(
                 model, skeleton, run.qpos[windows[best]][every], run.ctrl[windows[best]][every],
                 run.force[windows[best]][every], side)
-            last = min(len(run.qpos) - 1, int(round((best + 1) * hold / model.opt.timestep)) - 1)
+            last = int(np.flatnonzero(windows[best])[-1])
             view = "front" if direction == "abduction" else side
             images[f"{direction} {settled[best]:.0f} deg"] = shots.image(run.qpos[last], view, run.targets[last])
     plots.elevation_vs_time(series, ctx.out / f"rom_elevation_{protocol}.png", PAPER["rom_deg"])
     ctx.figure(ctx.out / f"rom_elevation_{protocol}.png",
-               f"Humeral elevation against time while the target steps out ({protocol} targets).")
+               f"Humeral elevation against time while the target steps out ({protocol} targets, trial 1).")
     plots.images_side_by_side(images, ctx.out / f"rom_postures_{protocol}.png")
     ctx.figure(ctx.out / f"rom_postures_{protocol}.png", f"Most elevated settled posture in each direction "
-                                                          f"({protocol} targets).")
+                                                          f"({protocol} targets, trial 1).")
     return rom | {"target": ROM_PROTOCOLS[protocol], "stages": stages, "gh_balance": balance}
 
 
 def range_of_motion(ctx: Context, runs: Runs) -> dict[str, Any]:
     """Both target protocols (ROM_PROTOCOLS), each under its own key; the goal is judged on ROM_JUDGED_ON."""
     return {protocol: rom_protocol(ctx, runs, protocol) for protocol in ROM_PROTOCOLS} | {
-        "side": ctx.skeleton("estimated").sides[0], "hold_s": ctx.settings.rom_hold_s,
+        "side": ctx.skeleton("estimated").sides[0], "trials": ctx.settings.trials, "hold_s": ctx.settings.rom_hold_s,
+        "final_hold_s": ctx.settings.rom_final_hold_s,
         "judged_on": ROM_JUDGED_ON, "judged_because": ROM_JUDGED_BECAUSE}
 
 
@@ -651,6 +694,7 @@ def export_run(ctx: Context, job: Job, outcome: Outcome) -> None:
 def experiment_planner(settings: Settings) -> PlannerConfig:
     """TRIAL_PLANNER with the settings' overrides; each job sets its trial's seed."""
     return PlannerConfig(**(TRIAL_PLANNER | settings.planner))
+
 
 
 def trial_planner_note(planner: PlannerConfig) -> str:

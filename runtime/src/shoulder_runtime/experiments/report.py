@@ -59,11 +59,16 @@ def _rom(m: dict[str, Any]) -> list[str]:
     header = ["| direction | paper | " + " | ".join(f"`{p}` targets (`rom_deg.{p}.<direction>`)"
                                                   + (" **(judged)**" if p == judged else "") for p in protocols) + " |",
               "|---|---|" + "---|" * len(protocols)]
-    rows = [f"| {d} | {PAPER_TEXT['rom'][d]} deg | " + " | ".join(f"{m[p][d]:.1f} deg" for p in protocols) + " |"
-            for d in directions]
+    rows = [f"| {d} | {PAPER_TEXT['rom'][d]} deg | " + " | ".join(
+        f"{m[p][d]:.1f} ± {m[p][d + '_std']:.1f} deg ({min(m[p][d + '_trials']):.1f}-{max(m[p][d + '_trials']):.1f})"
+        for p in protocols) + " |" for d in directions]
     lines = ["## 2. Range of motion", "",
              f"Humeral elevation (humerus axis against the thorax's downward axis) after settling, side {m['side']}, "
-             f"each target held {m['hold_s']} s, with two ways to place a stage's target:", "",
+             f"mean ± sd (range) over {m['trials']} trials (seeds) per direction and protocol; the stage tables, "
+             "postures and figures are the first trial's. "
+             f"each target held {m['hold_s']:g} s and the last, the end of the range, {m['final_hold_s']:g} s (the "
+             "settled elevation is the mean over the last 30 % of a stage's hold, a trial's ROM its highest stage), "
+             "with two ways to place a stage's target:", "",
              *(f"- `{p}`: {m[p]['target']}" for p in protocols), "",
              *header, *rows, "",
              f"The issue's goal is judged on the `{judged}` targets: {m['judged_because']}. Either number is the "
