@@ -66,7 +66,7 @@ def _rom(m: dict[str, Any]) -> list[str]:
              f"Humeral elevation (humerus axis against the thorax's downward axis) after settling, side {m['side']}, "
              f"mean ± sd (range) over {m['trials']} trials (seeds) per direction and protocol; the stage tables, "
              "postures and figures are the first trial's. "
-             f"each target held {m['hold_s']:g} s and the last, the end of the range, {m['final_hold_s']:g} s (the "
+             f"Each target is held {m['hold_s']:g} s and the last, the end of the range, {m['final_hold_s']:g} s (the "
              "settled elevation is the mean over the last 30 % of a stage's hold, a trial's ROM its highest stage), "
              "with two ways to place a stage's target:", "",
              *(f"- `{p}`: {m[p]['target']}" for p in protocols), "",
