@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from shoulder_runtime.anatomy.frames import axis_in_thorax
-from shoulder_runtime.anatomy.isb import MIRROR, coordinate_names, isb_angles, yxy_angles, yxz_angles
+from shoulder_runtime.anatomy.isb import MIRROR, coordinate_names, isb_angles, xzy_angles, yxy_angles, yxz_angles
 from shoulder_runtime.control import cli as mpc
 from shoulder_runtime.experiments import cli as experiments
 from shoulder_runtime.export import export_motion
@@ -42,6 +42,8 @@ def test_sequences_recover_the_angles_they_were_composed_from() -> None:
         assert np.allclose(np.degrees(got), (a, b, c), atol=1e-9)
         got = yxy_angles(rotation(Y, a) @ rotation(X, -abs(b)) @ rotation(Y, c))
         assert np.allclose(np.degrees(got), (a, -abs(b), c), atol=1e-9)
+        got = xzy_angles(rotation(X, a) @ rotation(Z, b) @ rotation(Y, c))
+        assert np.allclose(np.degrees(got), (a, b, c), atol=1e-9)
     # Arm hanging: no plane of elevation, the whole turn is axial rotation.
     assert np.allclose(np.degrees(yxy_angles(rotation(Y, 25))), (0, 0, 25), atol=1e-9)
 
@@ -68,6 +70,10 @@ def test_named_angles_follow_the_anatomical_motions(side: str) -> None:
     assert angles[f"sc_protraction_{side}"] == pytest.approx(8)
     assert angles[f"st_upward_rotation_{side}"] == pytest.approx(12)
     assert angles[f"gh_elevation_{side}"] == pytest.approx(30)
+    # X-Z'-Y'' reads the humerus's turn about its own axis on the scapula whatever its elevation, + internal
+    twisted = isb_angles({"scapula": scapula, "humerus": scapula @ rotation(abduction, 30) @ rotation(axial, -25)},
+                         side, lateral)
+    assert twisted[f"gh_xzy_axial_rotation_{side}"] == pytest.approx(-25)
     assert angles[f"th_elevation_{side}"] == pytest.approx(42)
     assert list(angles) == coordinate_names(side)
 

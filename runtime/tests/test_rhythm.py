@@ -9,9 +9,12 @@ import numpy as np
 import pytest
 
 from builds import built, without_scapula_pairs
+from shoulder_runtime.anatomy.isb_landmarks import LANDMARKS_RIGHT
 from shoulder_runtime.experiments import cli as experiments
 from shoulder_runtime.experiments import rhythm, rhythm_report
+from shoulder_runtime.model.index import reference_data
 from shoulder_runtime.model.report import report_beside
+from shoulder_runtime.model.skeleton import Skeleton
 
 
 def test_gh_st_ratio_reads_the_way_up_between_30_degrees_and_the_top() -> None:
@@ -139,3 +142,35 @@ def test_a_raise_that_passed_near_the_lock_stays_flagged_after_it() -> None:
     tilt = trial["curves"]["st_posterior_tilt"]
     assert np.all(np.isnan(tilt[(rhythm.GRID_DEG >= 95.0) & (rhythm.GRID_DEG <= 140.0)]))
     assert np.all(tilt[rhythm.GRID_DEG <= 90.0] == 5.0)
+
+
+def test_in_vivo_humerus_rotates_externally_on_the_scapula_as_the_arm_rises_in_flexion() -> None:
+    """Ludewig et al. 2009's GH axial rotation (X-Z'-Y'', + internal as anatomy.isb names it): in flexion the
+    humerus turns externally by tens of degrees from 30 to 120 deg of elevation, in abduction it stays within a few."""
+    flexion = rhythm.reference_rhythm("flexion")["at"]["gh_axial_rotation_deg"]
+    abduction = rhythm.reference_rhythm("abduction")["at"]["gh_axial_rotation_deg"]
+    assert flexion["120"] - flexion["30"] == pytest.approx(-40.7)
+    assert abs(abduction["120"] - abduction["30"]) < 10.0
+
+
+def test_the_tips_lever_about_the_humerus_long_axis_is_read_in_the_world_alike_on_both_sides() -> None:
+    """rhythm.tip_off_long_axis_m against the same distance taken in world coordinates from the epicondyles
+    (isb_landmarks.LANDMARKS_RIGHT, mirrored on the left), on both sides of the default model."""
+    path = built("shoulder.xml")
+    model, report = mujoco.MjModel.from_xml_path(str(path)), report_beside(path)
+    skeleton = Skeleton.of(model, report)
+    data = reference_data(model, report.reference_key)
+    mujoco.mj_kinematics(model, data)
+    levers = []
+    for side, arm in skeleton.arms.items():
+        humerus = arm.bodies["humerus"]
+        mirror = np.array([1.0, 1.0, arm.lateral])
+        epicondyles = [data.xpos[humerus] + data.xmat[humerus].reshape(3, 3) @ (LANDMARKS_RIGHT["humerus"][name] * mirror)
+                       for name in ("EL", "EM")]
+        centre = data.xanchor[arm.glenohumeral]
+        axis = centre - 0.5 * (epicondyles[0] + epicondyles[1])
+        offset = data.site_xpos[arm.tip_site] - centre
+        expected = np.linalg.norm(np.cross(offset, axis / np.linalg.norm(axis)))
+        levers.append(rhythm.tip_off_long_axis_m(skeleton, data, side))
+        assert levers[-1] == pytest.approx(expected, abs=1e-9)
+    assert len(levers) == 2 and levers[0] == pytest.approx(levers[1], abs=1e-6) and 0.0 < levers[0] < 0.05

@@ -29,6 +29,11 @@ proximal one:
 - humerus in thorax (TH) and humerus in scapula (GH): Y-X'-Y'': plane of
   elevation (0 = abduction in the frontal plane, 90 = forward flexion),
   then elevation about X', then axial rotation about Y''.
+- humerus in scapula, also X-Z'-Y'' (`gh_xzy_axial_rotation`, its last
+  angle): the sequence Ludewig et al. 2009 report GH motion in (abduction
+  about X, flexion about Z', axial rotation about Y''), which locks only at
+  90 deg of GH flexion out of the scapular plane, so it gives an axial rotation
+  through the whole raise where Y-X'-Y'' has none near 0 and 180 deg.
 
 ISB's Y-X'-Y'' has a known quirk: a pure forward flexion (plane 90) reads
 an axial rotation of -90, minus the plane of elevation; add the plane of
@@ -89,7 +94,7 @@ class Coordinate:
     name: str  # without the side suffix
     proximal: str  # "thorax" or a bone kind
     distal: str  # bone kind
-    sequence: str  # "YXZ" or "YXY"
+    sequence: str  # "YXZ", "YXY" or "XZY"
     index: int  # 0, 1, 2: which angle of the sequence
     sign: float  # +1 keeps ISB's sign, -1 negates it
     positive: str  # the motion a positive value means
@@ -113,6 +118,7 @@ COORDINATES: tuple[Coordinate, ...] = tuple(
              (1.0, -1.0, 1.0), ("protraction (internal rotation)", "upward rotation", "posterior tilt"))
     + _joint("gh", "scapula", "humerus", "YXY", _HUMERUS_NAMES, _HUMERUS_SIGNS, _HUMERUS_MEANING)
     + _joint("th", "thorax", "humerus", "YXY", _HUMERUS_NAMES, _HUMERUS_SIGNS, _HUMERUS_MEANING)
+    + [Coordinate("gh_xzy_axial_rotation", "scapula", "humerus", "XZY", 2, 1.0, "internal rotation")]
 )
 
 
@@ -134,7 +140,16 @@ def yxy_angles(rotation: np.ndarray) -> tuple[float, float, float]:
     return math.atan2(-r[0, 1], -r[2, 1]), b, math.atan2(-r[1, 0], r[1, 2])
 
 
-_DECOMPOSE = {"YXZ": yxz_angles, "YXY": yxy_angles}
+def xzy_angles(rotation: np.ndarray) -> tuple[float, float, float]:
+    """(a, b, c) radians with rotation = Rx(a) Rz(b) Ry(c), b in [-pi/2, pi/2]."""
+    r = rotation
+    b = math.asin(float(np.clip(-r[0, 1], -1.0, 1.0)))
+    if math.cos(b) < GIMBAL_SIN:  # X and Y'' coincide: put the whole turn into a
+        return math.atan2(-r[1, 2], r[2, 2]), b, 0.0
+    return math.atan2(r[2, 1], r[1, 1]), b, math.atan2(r[0, 2], r[0, 0])
+
+
+_DECOMPOSE = {"YXZ": yxz_angles, "YXY": yxy_angles, "XZY": xzy_angles}
 
 
 def coordinate_names(side: str) -> list[str]:

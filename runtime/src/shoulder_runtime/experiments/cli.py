@@ -612,9 +612,12 @@ def scapulohumeral_rhythm(ctx: Context, runs: Runs) -> dict[str, Any]:
     ranges = {model.joint(j).name: math.degrees(model.jnt_range[j, 1]) for j in joints
               if j >= 0 and model.jnt_type[j] == mujoco.mjtJoint.mjJNT_BALL and model.jnt_limited[j]}
     # Only limited ball joints are listed; none means the ligaments alone bound the girdle.
-    thorax = skeleton.thorax_rotation(reference_data(model, ctx.load("estimated")[2].reference_key))
+    rest = reference_data(model, ctx.load("estimated")[2].reference_key)
+    mujoco.mj_kinematics(model, rest)
+    thorax = skeleton.thorax_rotation(rest)
     return results | {"side": side, "joint_range_deg": ranges, "trials": ctx.settings.trials,
                       "thorax_in_world": thorax.tolist(),
+                      "tip_off_long_axis_mm": 1000.0 * rhythm.tip_off_long_axis_m(skeleton, rest, side),
                       "raise_s": ctx.settings.rhythm_raise_s,
                       "hold_s": ctx.settings.rhythm_hold_s,
                       "ratio_between_deg": [rhythm.RATIO_FROM_DEG, rhythm.RATIO_TO_DEG],

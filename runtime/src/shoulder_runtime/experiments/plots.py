@@ -110,6 +110,7 @@ RHYTHM_LABELS = {
     "gh_elevation": "GH elevation", "st_upward_rotation": "scapular upward rotation",
     "st_posterior_tilt": "scapular posterior tilt", "st_protraction": "scapular internal rotation (protraction)",
     "sc_elevation": "clavicle elevation", "sc_protraction": "clavicle protraction (negative: retraction)",
+    "gh_xzy_axial_rotation": "GH axial rotation, X-Z'-Y'' (+ internal)",
 }
 
 
@@ -118,7 +119,9 @@ def rhythm_curves(grid: np.ndarray, conditions: dict[str, dict[str, tuple[np.nda
     """One panel per angle against humerothoracic elevation: each condition's mean line and +- sd band,
     the in-vivo mean dashed."""
     names = list(RHYTHM_LABELS)
-    fig, axes = plt.subplots(2, 3, figsize=(12, 6.5), sharex=True)
+    fig, axes = plt.subplots(2, 4, figsize=(16, 6.5), sharex=True)
+    for ax in axes.ravel()[len(names):]:
+        ax.axis("off")
     for ax, name in zip(axes.ravel(), names):
         for label, curves in conditions.items():
             mean, sd = curves[name]

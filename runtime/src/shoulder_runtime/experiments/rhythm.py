@@ -16,7 +16,7 @@ from typing import Any
 import mujoco
 import numpy as np
 
-from shoulder_runtime.anatomy import isb_landmarks
+from shoulder_runtime.anatomy import isb, isb_landmarks
 from shoulder_runtime.control.metrics import replay
 from shoulder_runtime.model.skeleton import Skeleton
 
@@ -24,11 +24,13 @@ ELEVATIONS_DEG = (30, 60, 90, 120)  # where the metrics sample the angles
 RATIO_FROM_DEG, RATIO_TO_DEG = 30.0, 120.0  # GH:ST between these HT elevations (or the highest reached)
 MIN_RATIO_SPAN_DEG = 15.0  # below this much HT range above 30 deg there is no ratio to speak of
 ELEVATION = "th_elevation"  # humerothoracic elevation, the abscissa of every curve
-# Angles (anatomy.isb names) read from every raise: the girdle's and the glenohumeral elevation.
+# Angles (anatomy.isb names) read from every raise: the girdle's, the glenohumeral elevation and the humerus's
+# axial rotation on the scapula in Ludewig's X-Z'-Y'' (in vivo it rotates externally as the arm rises in flexion).
 ANGLES = (ELEVATION, "gh_elevation", "st_upward_rotation", "st_posterior_tilt", "st_protraction", "sc_elevation",
-          "sc_protraction")
+          "sc_protraction", "gh_xzy_axial_rotation")
 METRIC_ANGLES = {"upward_rotation_deg": "st_upward_rotation", "posterior_tilt_deg": "st_posterior_tilt",
-                 "clavicle_elevation_deg": "sc_elevation", "gh_elevation_deg": "gh_elevation"}
+                 "clavicle_elevation_deg": "sc_elevation", "gh_elevation_deg": "gh_elevation",
+                 "gh_axial_rotation_deg": "gh_xzy_axial_rotation"}
 GRID_DEG = np.arange(0.0, 181.0, 5.0)  # HT elevations the mean curves are drawn on
 # Y-X'-Z'' (anatomy.isb) locks where its middle angle reaches +-90 deg: Y and Z'' then coincide, and the first and
 # last angles trade off against each other (only their sum is defined). Within LOCK_MARGIN_DEG of it a change of the
@@ -53,6 +55,20 @@ def angle_series(model: mujoco.MjModel, skeleton: Skeleton, poses: np.ndarray, s
     bodies = isb_landmarks.GirdleBodies.of(skeleton, side)
     angles = replay(model, poses, lambda d: isb_landmarks.girdle_angles(d, bodies))
     return {name: np.array([a[name] for a in angles]) for name in ANGLES}
+
+
+def tip_off_long_axis_m(skeleton: Skeleton, data: mujoco.MjData, side: str) -> float:
+    """How far the side's end effector lies from the humerus's long axis (the GH centre to the epicondyles'
+    midpoint, the ISB Y axis) in the pose in `data` (positions must be computed): the tip cost sees an axial
+    rotation of the humerus only through this lever."""
+    points = isb_landmarks.landmarks(data, isb_landmarks.GirdleBodies.of(skeleton, side))
+    tip = skeleton.to_thorax(data, data.site_xpos[skeleton.arms[side].tip_site])
+    if skeleton.arms[side].lateral < 0:  # landmarks() mirrors a left side onto a right one
+        tip = isb.MIRROR @ tip
+    axis = points["GH"] - 0.5 * (points["EL"] + points["EM"])
+    axis /= np.linalg.norm(axis)
+    offset = tip - points["GH"]
+    return float(np.linalg.norm(offset - (offset @ axis) * axis))
 
 
 def rising(series: dict[str, np.ndarray]) -> dict[str, np.ndarray]:

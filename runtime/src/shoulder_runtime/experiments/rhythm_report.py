@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 from shoulder_runtime.experiments.formatting import missing, p_value
@@ -9,7 +10,8 @@ from shoulder_runtime.experiments.formatting import missing, p_value
 PAPER_CLAIM = "ligaments let clavicle and scapula move naturally (no rhythm measured)"
 GH_ST_GOAL = (1.5, 3.0)  # issue 10: in vivo about 2
 METRIC_LABELS = {"upward_rotation_deg": "scapular upward rotation", "posterior_tilt_deg": "scapular posterior tilt",
-                 "clavicle_elevation_deg": "clavicle elevation", "gh_elevation_deg": "GH elevation"}
+                 "clavicle_elevation_deg": "clavicle elevation", "gh_elevation_deg": "GH elevation",
+                 "gh_axial_rotation_deg": "GH axial rotation (X-Z'-Y'', + internal)"}
 SEGMENTS_DEG = ((30, 60), (60, 90), (90, 120))  # HT spans over which the GH share of the elevation is told
 
 
@@ -186,7 +188,8 @@ def rhythm_section(m: dict[str, Any]) -> list[str]:
              "the ISB thorax; the clavicle frame runs SC -> AC; the scapula frame is built from the landmarks AA, "
              "TS, AI and the humerus frame from GH and the epicondyles, digitised on the model's meshes "
              "(`anatomy/isb_landmarks.py`); sequences and signs are `anatomy/isb.py`'s (Y-X'-Z'' for clavicle "
-             "and scapula against the thorax, Y-X'-Y'' for humerothoracic and glenohumeral elevation). The "
+             "and scapula against the thorax, Y-X'-Y'' for humerothoracic and glenohumeral elevation, Ludewig's "
+             "X-Z'-Y'' for the humerus's axial rotation on the scapula). The "
              "clavicle frame has no third landmark, so its axial rotation is not measured.", "",
              f"In vivo: {source['citation']}; {source['method']}. Numbers: {source['values']}; from "
              f"{source['data_source']}. Signs: {source['sign_conversion']}. Ludewig et al. built the scapular Z axis from "
@@ -206,6 +209,10 @@ def rhythm_section(m: dict[str, Any]) -> list[str]:
               "motion that puts the tip on target is as good as another, and nothing imposes the rhythm (MoBL "
               "and MyoArm impose it by constraint). Whatever rhythm appears here is what the anatomy and the "
               "cheapest muscle pattern produce, and it varies with the seed.",
+              f"- The elbow tip lies {m['tip_off_long_axis_mm']:.1f} mm from the humerus's long axis (reference pose), "
+              f"so 30° of axial rotation moves it {2 * m['tip_off_long_axis_mm'] * math.sin(math.radians(15)):.1f} mm: "
+              "the cost hardly sees the humerus turn about its own axis, and that turn (GH axial rotation above) is "
+              "whatever the muscles that raise the arm bring with them; set its rows against the in-vivo column.",
               limits,
               "- Compare the two columns and their p-values before reading a direction into a difference; "
               "the sd of a column is the spread over seeds of one model, not a measurement error.", ""]
