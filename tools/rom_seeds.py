@@ -27,7 +27,6 @@ from pathlib import Path
 import numpy as np
 from scipy import stats
 
-from shoulder_runtime.control.metrics import replay
 from shoulder_runtime.experiments import cli
 from shoulder_runtime.experiments.jobs import execute
 from shoulder_runtime.model.report import report_beside
@@ -47,8 +46,9 @@ def run_rows(model_path: Path, name: str, overrides: dict, settings: list[str], 
     side = skeleton.sides[0]
     models = {"estimated": model_path}
     for key in settings:
-        chosen = dataclasses.replace(SETTINGS[key], rom_hold_s=hold or SETTINGS[key].rom_hold_s,
-                                     rom_final_hold_s=final_hold or SETTINGS[key].rom_final_hold_s)
+        given = SETTINGS[key]
+        chosen = dataclasses.replace(given, rom_hold_s=given.rom_hold_s if hold is None else hold,
+                                     rom_final_hold_s=given.rom_final_hold_s if final_hold is None else final_hold)
         planner = dataclasses.replace(cli.experiment_planner(chosen), **overrides)
         for direction in directions:
             stages = tuple(angles) if angles else chosen.rom_angles[direction]
@@ -57,9 +57,7 @@ def run_rows(model_path: Path, name: str, overrides: dict, settings: list[str], 
                 start = time.perf_counter()
                 run = execute(job, models, planner).run
                 wall = time.perf_counter() - start
-                elevation = np.array(replay(model, run.qpos, lambda d: skeleton.elevation_deg(d, side)))
-                windows = cli.rom_settled_windows(run.times, len(stages), chosen.rom_hold_s, chosen.rom_final_hold_s)
-                settled = [float(elevation[w].mean()) for w in windows]
+                _, _, settled = cli.rom_settled(model, skeleton, run, len(stages), chosen, side)
                 yield {"name": name, "planner": overrides, "settings": key,
                        "direction": direction, "seed": seed, "protocol": protocol, "angles": list(stages),
                        "hold_s": chosen.rom_hold_s, "final_hold_s": chosen.rom_final_hold_s, "settled": settled,
@@ -67,11 +65,17 @@ def run_rows(model_path: Path, name: str, overrides: dict, settings: list[str], 
 
 
 def compare(rows: list[dict], first: str, second: str) -> list[dict]:
-    """Per (protocol, direction, settings): both names' mean and sd over the seeds both ran, the change and a
-    two-sided Welch p."""
-    by = defaultdict(dict)
+    """Per (protocol, direction, settings): both names' mean and sd over the seeds both ran, the change, a two-sided
+    Welch p and each name's stage and last-stage holds. Runs of one name with different holds are refused (name
+    them apart); rows logged before holds were recorded read as (None, None)."""
+    by, holds = defaultdict(dict), defaultdict(set)
     for row in rows:
-        by[(row["name"], row["protocol"], row["direction"], row["settings"])][row["seed"]] = row["rom"]
+        key = (row["name"], row["protocol"], row["direction"], row["settings"])
+        by[key][row["seed"]] = row["rom"]
+        holds[key].add((row.get("hold_s"), row.get("final_hold_s")))
+    mixed = [key for key, found in holds.items() if len(found) > 1 and key[0] in (first, second)]
+    if mixed:
+        raise ValueError(f"runs with different holds share a name: {mixed[0]} ({sorted(holds[mixed[0]], key=str)})")
     out = []
     for (name, protocol, direction, settings), values in sorted(by.items()):
         other = by.get((second, protocol, direction, settings))
@@ -81,6 +85,7 @@ def compare(rows: list[dict], first: str, second: str) -> list[dict]:
         a, b = np.array([values[s] for s in seeds]), np.array([other[s] for s in seeds])
         p = float(stats.ttest_ind(b, a, equal_var=False).pvalue) if len(seeds) > 1 else float("nan")
         out.append({"protocol": protocol, "direction": direction, "settings": settings, "seeds": seeds,
+                    "holds_s": {n: next(iter(holds[(n, protocol, direction, settings)])) for n in (first, second)},
                     first: float(a.mean()), f"{first}_sd": float(a.std(ddof=1)) if len(a) > 1 else 0.0,
                     second: float(b.mean()), f"{second}_sd": float(b.std(ddof=1)) if len(b) > 1 else 0.0,
                     "change": float(b.mean() - a.mean()), "p": p})
@@ -118,7 +123,9 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     rows = [json.loads(line) for line in args.log.read_text().splitlines() if line.strip()]
     for line in compare(rows, args.first, args.second):
-        print(f"{line['protocol']} {line['direction']:9s} {line['settings']:5s} seeds {line['seeds']}: "
+        holds = "; ".join(f"{n} holds {h[0]:g}/{h[1]:g} s" for n, h in line["holds_s"].items() if None not in h)
+        print(f"{line['protocol']} {line['direction']:9s} {line['settings']:5s} seeds {line['seeds']}"
+              + (f" ({holds})" if holds else "") + ": "
               f"{args.first} {line[args.first]:.1f} ± {line[args.first + '_sd']:.1f}, "
               f"{args.second} {line[args.second]:.1f} ± {line[args.second + '_sd']:.1f}, "
               f"change {line['change']:+.2f}, Welch p {line['p']:.3f}")

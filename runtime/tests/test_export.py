@@ -44,6 +44,9 @@ def test_sequences_recover_the_angles_they_were_composed_from() -> None:
         assert np.allclose(np.degrees(got), (a, -abs(b), c), atol=1e-9)
         got = xzy_angles(rotation(X, a) @ rotation(Z, b) @ rotation(Y, c))
         assert np.allclose(np.degrees(got), (a, b, c), atol=1e-9)
+    # X-Z'-Y'' at its lock (Z' = +-90): X and Y'' coincide, the turn goes to the first angle
+    assert np.allclose(np.degrees(xzy_angles(rotation(X, 20) @ rotation(Z, 90) @ rotation(Y, 5))), (15, 90, 0),
+                       atol=1e-6)
     # Arm hanging: no plane of elevation, the whole turn is axial rotation.
     assert np.allclose(np.degrees(yxy_angles(rotation(Y, 25))), (0, 0, 25), atol=1e-9)
 
@@ -70,12 +73,12 @@ def test_named_angles_follow_the_anatomical_motions(side: str) -> None:
     assert angles[f"sc_protraction_{side}"] == pytest.approx(8)
     assert angles[f"st_upward_rotation_{side}"] == pytest.approx(12)
     assert angles[f"gh_elevation_{side}"] == pytest.approx(30)
+    assert angles[f"th_elevation_{side}"] == pytest.approx(42)
+    assert list(angles) == coordinate_names(side)
     # X-Z'-Y'' reads the humerus's turn about its own axis on the scapula whatever its elevation, + internal
     twisted = isb_angles({"scapula": scapula, "humerus": scapula @ rotation(abduction, 30) @ rotation(axial, -25)},
                          side, lateral)
     assert twisted[f"gh_xzy_axial_rotation_{side}"] == pytest.approx(-25)
-    assert angles[f"th_elevation_{side}"] == pytest.approx(42)
-    assert list(angles) == coordinate_names(side)
 
 
 def test_left_angles_are_the_right_ones_of_the_mirror_image() -> None:

@@ -182,13 +182,14 @@ METRIC_KEYS = [
     "max_force.paper_emf.scapula_spine_distance_m_p",
     *(f"rhythm.{plane}.{key}.{part}" for plane in ("abduction", "flexion")
       for key in ("gh_st_ratio", "upward_rotation_deg", "posterior_tilt_deg", "clavicle_elevation_deg",
-                  "gh_axial_rotation_deg")
+                  "gh_xzy_axial_rotation_deg")
       for part in ("with", "with_std", "without", "without_std", "p", "in_vivo")),
     # what holds the scapula on the ribs, per condition, and where the tilt was read near gimbal lock
     *(f"rhythm.scapulothoracic.{c}.{key}" for c in ("with", "without")
       for key in ("geoms", "against", "frictionless", "ligaments", "deepest_scapula_mm")),
     *(f"rhythm.{plane}.near_lock.posterior_tilt_deg.{c}" for plane in ("abduction", "flexion") for c in ("with", "without")),
-    "rhythm.thorax_in_world",
+    "rhythm.thorax_in_world", "rhythm.tip_off_long_axis_mm",
+    *(f"rhythm.{plane}.gh_xzy_flexion_max_deg" for plane in ("abduction", "flexion")),
     # every band of the runs with ligaments, its worst run, and the failure strain it is read against
     *(f"ligament_load.{key}" for key in ("bands", "over_failure_strain", "failure_strain", "failure_source",
                                          "every_steps")),

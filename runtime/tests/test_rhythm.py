@@ -147,8 +147,8 @@ def test_a_raise_that_passed_near_the_lock_stays_flagged_after_it() -> None:
 def test_in_vivo_humerus_rotates_externally_on_the_scapula_as_the_arm_rises_in_flexion() -> None:
     """Ludewig et al. 2009's GH axial rotation (X-Z'-Y'', + internal as anatomy.isb names it): in flexion the
     humerus turns externally by tens of degrees from 30 to 120 deg of elevation, in abduction it stays within a few."""
-    flexion = rhythm.reference_rhythm("flexion")["at"]["gh_axial_rotation_deg"]
-    abduction = rhythm.reference_rhythm("abduction")["at"]["gh_axial_rotation_deg"]
+    flexion = rhythm.reference_rhythm("flexion")["at"]["gh_xzy_axial_rotation_deg"]
+    abduction = rhythm.reference_rhythm("abduction")["at"]["gh_xzy_axial_rotation_deg"]
     assert flexion["120"] - flexion["30"] == pytest.approx(-40.7)
     assert abs(abduction["120"] - abduction["30"]) < 10.0
 
@@ -159,8 +159,7 @@ def test_the_tips_lever_about_the_humerus_long_axis_is_read_in_the_world_alike_o
     path = built("shoulder.xml")
     model, report = mujoco.MjModel.from_xml_path(str(path)), report_beside(path)
     skeleton = Skeleton.of(model, report)
-    data = reference_data(model, report.reference_key)
-    mujoco.mj_kinematics(model, data)
+    data = reference_data(model, report.reference_key)  # positions computed
     levers = []
     for side, arm in skeleton.arms.items():
         humerus = arm.bodies["humerus"]

@@ -46,3 +46,13 @@ def test_angles_and_hold_replace_the_settings_stages(tmp_path) -> None:
     assert row["angles"] == [30.0, 60.0] and row["hold_s"] == 0.2 and row["final_hold_s"] == 0.4
     assert len(row["settled"]) == 2
     assert row["settled"][1] > row["settled"][0]  # the second, higher stage raises the arm further
+
+
+def test_compare_refuses_one_name_run_with_different_holds() -> None:
+    rs = tool("rom_seeds")
+    rows = [{"name": n, "protocol": "shoulder", "direction": "flexion", "settings": "full", "seed": s, "rom": 150.0,
+             "hold_s": 0.8, "final_hold_s": final} for n, s, final in (("a", 0, 0.8), ("a", 1, 2.4), ("b", 0, 2.4))]
+    with pytest.raises(ValueError, match="different holds"):
+        rs.compare(rows, "a", "b")
+    (line,) = rs.compare([r for r in rows if r["seed"] == 0], "a", "b")
+    assert line["holds_s"] == {"a": (0.8, 0.8), "b": (0.8, 2.4)}

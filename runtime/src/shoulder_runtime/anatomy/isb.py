@@ -20,8 +20,8 @@ epicondyles); those differ from the MoBL frames by a constant rotation of
 a few degrees per bone, so the angles here are zero in MoBL's neutral
 posture (the reference pose) rather than where the landmark frames coincide.
 
-Sequences (ISB), each decomposing the rotation of the distal frame in the
-proximal one:
+Sequences (ISB's, and one of Ludewig et al.'s), each decomposing the rotation
+of the distal frame in the proximal one:
 
 - clavicle in thorax (SC) and scapula in clavicle (AC) or in thorax (ST):
   Y-X'-Z'': protraction about Y, then elevation / upward rotation about
@@ -29,11 +29,12 @@ proximal one:
 - humerus in thorax (TH) and humerus in scapula (GH): Y-X'-Y'': plane of
   elevation (0 = abduction in the frontal plane, 90 = forward flexion),
   then elevation about X', then axial rotation about Y''.
-- humerus in scapula, also X-Z'-Y'' (`gh_xzy_axial_rotation`, its last
-  angle): the sequence Ludewig et al. 2009 report GH motion in (abduction
-  about X, flexion about Z', axial rotation about Y''), which locks only at
-  90 deg of GH flexion out of the scapular plane, so it gives an axial rotation
-  through the whole raise where Y-X'-Y'' has none near 0 and 180 deg.
+- humerus in scapula, also X-Z'-Y'' (`gh_xzy_flexion` its middle angle,
+  `gh_xzy_axial_rotation` its last): the sequence Ludewig et al. 2009 report
+  GH motion in (abduction about X, flexion about Z', axial rotation about
+  Y''), not ISB's; it locks only at 90 deg of GH flexion out of the scapular
+  plane, so it gives an axial rotation through the whole raise where Y-X'-Y''
+  has none near 0 and 180 deg.
 
 ISB's Y-X'-Y'' has a known quirk: a pure forward flexion (plane 90) reads
 an axial rotation of -90, minus the plane of elevation; add the plane of
@@ -118,7 +119,8 @@ COORDINATES: tuple[Coordinate, ...] = tuple(
              (1.0, -1.0, 1.0), ("protraction (internal rotation)", "upward rotation", "posterior tilt"))
     + _joint("gh", "scapula", "humerus", "YXY", _HUMERUS_NAMES, _HUMERUS_SIGNS, _HUMERUS_MEANING)
     + _joint("th", "thorax", "humerus", "YXY", _HUMERUS_NAMES, _HUMERUS_SIGNS, _HUMERUS_MEANING)
-    + [Coordinate("gh_xzy_axial_rotation", "scapula", "humerus", "XZY", 2, 1.0, "internal rotation")]
+    + [Coordinate("gh_xzy_flexion", "scapula", "humerus", "XZY", 1, 1.0, "flexion out of the scapular plane"),
+       Coordinate("gh_xzy_axial_rotation", "scapula", "humerus", "XZY", 2, 1.0, "internal rotation")]
 )
 
 

@@ -95,8 +95,9 @@ ROM_STAGES_DEG = {"abduction": (30, 60, 90, 120, 150, 180), "flexion": (30, 60, 
                   "extension": (15, 30, 45, 60, 75)}
 # The last ROM stage (180 / 180 / 75 deg) asks for the end of the range, which a clinical active ROM does not
 # time-limit: it is held three stage holds (declared before the session 10 comparison below; with TRIAL_PLANNER it
-# changed no direction's mean over seeds 30-37 by more than 1.9 deg, p >= 0.19, while the 0.24 s planners climbed on
-# through it). A ROM is taken per trial (seed), `trials` of them: single runs split between two outcomes.
+# changed no direction's mean over seeds 30-37 by more than 1.9 deg, p >= 0.19, against the same runs with
+# --final-hold equal to the stage hold; the 0.24 s planners below went on rising during it). A ROM is taken per
+# trial (seed), `trials` of them: single runs split between two outcomes.
 FULL = Settings("full", static_s=3.0, raise_s=3.0, rom_angles=ROM_STAGES_DEG, rom_hold_s=0.8, rom_final_hold_s=2.4,
                 trials=8, rhythm_raise_s=4.0, rhythm_hold_s=0.5)
 # The quick run steps the ROM targets through the full run's stages, held shorter, over fewer trials. With 60 deg steps (60, 120, 180)
@@ -104,12 +105,13 @@ FULL = Settings("full", static_s=3.0, raise_s=3.0, rom_angles=ROM_STAGES_DEG, ro
 # scapula slid forward at the 60 -> 120 step tightens the posterior capsule, about 900 N against 16-17 N m), none
 # of the full run's; over seeds 0-9, 30 deg steps held 0.6 s gave 154.2 +- 2.4 deg, none stalled, against 137.4 +-
 # 26.9, and the full run 157.8 +- 5.3 (session 9, main e2be9ff: `tools/rom_seeds.py run out/shoulder.xml --settings
-# quick --directions flexion --seeds 0 1 2 3 4 5 6 7 8 9 --angles 30 60 90 120 150 180 --hold 0.6`).
+# quick --directions flexion --seeds 0 1 2 3 4 5 6 7 8 9 --angles 30 60 90 120 150 180 --hold 0.6`, from before
+# the last stage was held longer: add `--final-hold 0.6`).
 QUICK = Settings("quick", static_s=1.5, raise_s=2.0, rom_angles=ROM_STAGES_DEG, rom_hold_s=0.6, rom_final_hold_s=1.8,
                  trials=3, rhythm_raise_s=2.0, rhythm_hold_s=0.3)
 # Only for tests: every key and figure, numbers meaningless.
-SMOKE = Settings("smoke", static_s=0.3, raise_s=1.5, rom_angles={"abduction": (90,), "flexion": (90,), "extension": (45,)},
-                 rom_hold_s=0.3, rom_final_hold_s=0.3, trials=2, rhythm_raise_s=0.6, rhythm_hold_s=0.1,
+SMOKE = Settings("smoke", static_s=0.3, raise_s=1.5,
+                 rom_angles={"abduction": (90,), "flexion": (90,), "extension": (45,)}, rom_hold_s=0.3, rom_final_hold_s=0.3, trials=2, rhythm_raise_s=0.6, rhythm_hold_s=0.1,
                  planner={"horizon_s": 0.1})
 # The default (gradient) planner is deterministic: its trials would be one run repeated. With
 # noisy copies of the nominal tried beside the line search, each seeded by its trial, the trials
@@ -117,10 +119,11 @@ SMOKE = Settings("smoke", static_s=0.3, raise_s=1.5, rom_angles={"abduction": (9
 # They share their start until a noisy trial first beats the line search (0.6-0.7 s into the raise).
 TRIAL_PLANNER = {"method": "gradient", "explore": 4}
 # The ROM runs use it too. Planners with a horizon that spans the girdle's motion (0.24 s, two knots, held or linear)
-# were compared with it under a pre-registered rule (session 10, seeds 30-37, `shoulder` targets, the stages held as
-# below; tools/rom_seeds.py): flexion rose in quick (+16.1 deg held, p 0.004; +13.0 linear, p 0.001) but not
-# significantly in full (+6.4, p 0.26; +6.2, p 0.15; each planner's trials split between 177-180 deg and 146-165),
-# so neither was adopted.
+# were compared with it under a pre-registered rule (session 10, main 84979cc, seeds 30-37, `shoulder` targets, the
+# stages held as above; `tools/rom_seeds.py run out/shoulder.xml --seeds 30 31 32 33 34 35 36 37 --name C --planner
+# '{"horizon_s": 0.24, "knots": 2}'`, then `compare`): flexion rose in quick (+16.1 deg held, p 0.004; +13.0 linear,
+# p 0.001) but not significantly in full (+6.4, p 0.26; +6.2, p 0.15; each planner's trials split between 177-180
+# deg and 146-165), so neither was adopted.
 ROM_SETTLED_SHARE = 0.3  # a stage's settled elevation is the mean over this last share of its hold
 PAPER = {"rom_deg": {"abduction": 180.0, "flexion": 180.0, "extension": 50.0}}
 
@@ -310,24 +313,24 @@ def settled_posture(model: mujoco.MjModel, skeleton: Skeleton, run: Run, mask: n
             | {"gh_centre_shift_m": shift.tolist(), "target_elevation_from_gh_deg": float(np.mean(reach))})
 
 
-def rom_stage_bounds(stages: int, hold_s: float, final_hold_s: float) -> list[tuple[float, float]]:
-    """(start, end) of each stage of a ROM run (s): every stage held hold_s, the last final_hold_s."""
-    starts = [i * hold_s for i in range(stages)]
-    return [(start, start + (final_hold_s if i == stages - 1 else hold_s)) for i, start in enumerate(starts)]
+def rom_stage_bounds(count: int, hold_s: float, final_hold_s: float) -> list[tuple[float, float]]:
+    """(start, end) of each of a ROM run's `count` stages (s): every stage held hold_s, the last final_hold_s."""
+    starts = [i * hold_s for i in range(count)]
+    return [(start, start + (final_hold_s if i == count - 1 else hold_s)) for i, start in enumerate(starts)]
 
 
-def rom_settled_windows(times: np.ndarray, stages: int, hold_s: float, final_hold_s: float) -> list[np.ndarray]:
+def rom_settled_windows(times: np.ndarray, count: int, hold_s: float, final_hold_s: float) -> list[np.ndarray]:
     """Each stage's settled window: the last ROM_SETTLED_SHARE of its hold."""
     return [window(times, end - ROM_SETTLED_SHARE * (end - start), end)
-            for start, end in rom_stage_bounds(stages, hold_s, final_hold_s)]
+            for start, end in rom_stage_bounds(count, hold_s, final_hold_s)]
 
 
 def rom_job(side: str, direction: str, angles: tuple[float, ...], settings: Settings, protocol: str,
-            seed: int | None = None) -> Job:
-    """One ROM run: `side` stepped through `angles` in `direction` on `protocol`'s targets."""
+            seed: int) -> Job:
+    """One ROM trial: `side` stepped through `angles` in `direction` on `protocol`'s targets."""
     hold, final = settings.rom_hold_s, settings.rom_final_hold_s
-    trial = "" if seed is None else f" {seed + 1}"  # trials are numbered from 1, as the other experiments' runs
-    return Job(f"rom {protocol} {direction}{trial}", "estimated",
+    # trials are numbered from 1 in labels, as the other experiments' runs are
+    return Job(f"rom {protocol} {direction} {seed + 1}", "estimated",
                partial(stepped_targets, side=side, direction=direction, angles=angles, hold_s=hold,
                        protocol=protocol),
                rom_stage_bounds(len(angles), hold, final)[-1][1], seed=seed)
@@ -341,11 +344,11 @@ def rom_jobs(ctx: Context) -> dict[Hashable, Job]:
             for trial in range(ctx.settings.trials)}
 
 
-def rom_settled(model: mujoco.MjModel, skeleton: Skeleton, run: Run, stages: int, settings: Settings, side: str
+def rom_settled(model: mujoco.MjModel, skeleton: Skeleton, run: Run, count: int, settings: Settings, side: str
                 ) -> tuple[np.ndarray, list[np.ndarray], list[float]]:
-    """A ROM run's elevation at every step, its stages' settled windows and their mean elevations (deg)."""
+    """A ROM run's elevation at every step, its `count` stages' settled windows and their mean elevations (deg)."""
     elevation = np.array(replay(model, run.qpos, lambda d: skeleton.elevation_deg(d, side)))
-    windows = rom_settled_windows(run.times, stages, settings.rom_hold_s, settings.rom_final_hold_s)
+    windows = rom_settled_windows(run.times, count, settings.rom_hold_s, settings.rom_final_hold_s)
     return elevation, windows, [float(elevation[w].mean()) for w in windows]
 
 
@@ -357,11 +360,11 @@ def rom_protocol(ctx: Context, runs: Runs, protocol: str) -> dict[str, Any]:
     rom, stages, series, images, balance = {}, {}, {}, {}, {}
     with Snapshots(model, skeleton) as shots:
         for direction, angles in ctx.settings.rom_angles.items():
-            trials = [rom_settled(model, skeleton, runs[protocol, direction, trial], len(angles), ctx.settings, side)
-                      for trial in range(ctx.settings.trials)]
-            rom[f"{direction}_trials"] = [max(settled) for _, _, settled in trials]
+            readings = [rom_settled(model, skeleton, runs[protocol, direction, trial], len(angles), ctx.settings,
+                                    side) for trial in range(ctx.settings.trials)]
+            rom[f"{direction}_trials"] = [max(settled) for _, _, settled in readings]
             rom[direction], rom[f"{direction}_std"] = stats.mean_sd(rom[f"{direction}_trials"])
-            run, (elevation, windows, settled) = runs[protocol, direction, 0], trials[0]
+            run, (elevation, windows, settled) = runs[protocol, direction, 0], readings[0]
             best = int(np.argmax(settled))
             stages[direction] = [{"target_deg": float(a), "settled_deg": s} | settled_posture(model, skeleton, run, w, side)
                                  for a, s, w in zip(angles, settled, windows)]
@@ -386,7 +389,7 @@ def range_of_motion(ctx: Context, runs: Runs) -> dict[str, Any]:
     """Both target protocols (ROM_PROTOCOLS), each under its own key; the goal is judged on ROM_JUDGED_ON."""
     return {protocol: rom_protocol(ctx, runs, protocol) for protocol in ROM_PROTOCOLS} | {
         "side": ctx.skeleton("estimated").sides[0], "trials": ctx.settings.trials, "hold_s": ctx.settings.rom_hold_s,
-        "final_hold_s": ctx.settings.rom_final_hold_s,
+        "final_hold_s": ctx.settings.rom_final_hold_s, "settled_share": ROM_SETTLED_SHARE,
         "judged_on": ROM_JUDGED_ON, "judged_because": ROM_JUDGED_BECAUSE}
 
 
@@ -596,6 +599,7 @@ def scapulohumeral_rhythm(ctx: Context, runs: Runs) -> dict[str, Any]:
                                    for k, v in per_trial.items()} for metric in rhythm.LOCKED_BY}
             | {"margin_deg": rhythm.LOCK_MARGIN_DEG},
             "trials_run": ctx.settings.trials,
+            "gh_xzy_flexion_max_deg": max(t["gh_xzy_flexion_max_deg"] for v in per_trial.values() for t in v),
             "trials": {k: [{key: value for key, value in t.items() if key != "curves"} for t in v]
                        for k, v in per_trial.items()},
         }
@@ -612,8 +616,7 @@ def scapulohumeral_rhythm(ctx: Context, runs: Runs) -> dict[str, Any]:
     ranges = {model.joint(j).name: math.degrees(model.jnt_range[j, 1]) for j in joints
               if j >= 0 and model.jnt_type[j] == mujoco.mjtJoint.mjJNT_BALL and model.jnt_limited[j]}
     # Only limited ball joints are listed; none means the ligaments alone bound the girdle.
-    rest = reference_data(model, ctx.load("estimated")[2].reference_key)
-    mujoco.mj_kinematics(model, rest)
+    rest = reference_data(model, ctx.load("estimated")[2].reference_key)  # positions computed
     thorax = skeleton.thorax_rotation(rest)
     return results | {"side": side, "joint_range_deg": ranges, "trials": ctx.settings.trials,
                       "thorax_in_world": thorax.tolist(),
@@ -697,7 +700,6 @@ def export_run(ctx: Context, job: Job, outcome: Outcome) -> None:
 def experiment_planner(settings: Settings) -> PlannerConfig:
     """TRIAL_PLANNER with the settings' overrides; each job sets its trial's seed."""
     return PlannerConfig(**(TRIAL_PLANNER | settings.planner))
-
 
 
 def trial_planner_note(planner: PlannerConfig) -> str:

@@ -74,6 +74,16 @@ def tension_heatmap(panels: dict[str, tuple[np.ndarray, np.ndarray, np.ndarray]]
     return save(fig, path, tight=False)
 
 
+def hide_unused(axes: np.ndarray, used: int) -> None:
+    """Switch off the grid's panels past the first `used`; with shared x axes only the bottom row shows tick
+    labels, so a panel above a switched-off one shows its own."""
+    flat, columns = axes.ravel(), axes.shape[1]
+    for k in range(used, len(flat)):
+        flat[k].axis("off")
+        if k >= columns:
+            flat[k - columns].tick_params(labelbottom=True)
+
+
 def tension_grid(panels: dict[str, tuple[np.ndarray, np.ndarray, np.ndarray]], names: list[str], path: Path) -> Path:
     """One small plot per muscle with every condition's mean line and +- std band, to compare them."""
     columns = 5
@@ -88,8 +98,7 @@ def tension_grid(panels: dict[str, tuple[np.ndarray, np.ndarray, np.ndarray]], n
         ax.set_title(name, fontsize=7)
         ax.tick_params(labelsize=6)
         ax.grid(alpha=0.3)
-    for ax in axes.ravel()[len(names):]:
-        ax.axis("off")
+    hide_unused(axes, len(names))
     axes.ravel()[0].legend(fontsize=6)
     fig.supxlabel("time [s]", fontsize=8)
     fig.supylabel("tension / Fmax", fontsize=8)
@@ -120,8 +129,7 @@ def rhythm_curves(grid: np.ndarray, conditions: dict[str, dict[str, tuple[np.nda
     the in-vivo mean dashed."""
     names = list(RHYTHM_LABELS)
     fig, axes = plt.subplots(2, 4, figsize=(16, 6.5), sharex=True)
-    for ax in axes.ravel()[len(names):]:
-        ax.axis("off")
+    hide_unused(axes, len(names))
     for ax, name in zip(axes.ravel(), names):
         for label, curves in conditions.items():
             mean, sd = curves[name]

@@ -52,6 +52,13 @@ def _tracking(m: dict[str, Any]) -> list[str]:
     ])]
 
 
+def _rom_cell(m: dict[str, Any], direction: str) -> str:
+    """mean ± sd (range) over the trials of one direction's ROM."""
+    trials = [t for t in m[f"{direction}_trials"] if not missing(t)]
+    span = f" ({min(trials):.1f}-{max(trials):.1f})" if trials else ""
+    return spread(m[direction], m[f"{direction}_std"], digits=1, unit=" deg") + span
+
+
 def _rom(m: dict[str, Any]) -> list[str]:
     protocols = [p for p in m if isinstance(m[p], dict) and "stages" in m[p]]
     directions = [d for d in PAPER_TEXT["rom"] if all(d in m[p] for p in protocols)]
@@ -59,15 +66,15 @@ def _rom(m: dict[str, Any]) -> list[str]:
     header = ["| direction | paper | " + " | ".join(f"`{p}` targets (`rom_deg.{p}.<direction>`)"
                                                   + (" **(judged)**" if p == judged else "") for p in protocols) + " |",
               "|---|---|" + "---|" * len(protocols)]
-    rows = [f"| {d} | {PAPER_TEXT['rom'][d]} deg | " + " | ".join(
-        f"{m[p][d]:.1f} ± {m[p][d + '_std']:.1f} deg ({min(m[p][d + '_trials']):.1f}-{max(m[p][d + '_trials']):.1f})"
-        for p in protocols) + " |" for d in directions]
+    rows = [f"| {d} | {PAPER_TEXT['rom'][d]} deg | " + " | ".join(_rom_cell(m[p], d) for p in protocols) + " |"
+            for d in directions]
     lines = ["## 2. Range of motion", "",
              f"Humeral elevation (humerus axis against the thorax's downward axis) after settling, side {m['side']}, "
              f"mean ± sd (range) over {m['trials']} trials (seeds) per direction and protocol; the stage tables, "
              "postures and figures are the first trial's. "
              f"Each target is held {m['hold_s']:g} s and the last, the end of the range, {m['final_hold_s']:g} s (the "
-             "settled elevation is the mean over the last 30 % of a stage's hold, a trial's ROM its highest stage), "
+             f"settled elevation is the mean over the last {100 * m['settled_share']:.0f} % of a stage's hold, a "
+             "trial's ROM its highest stage), "
              "with two ways to place a stage's target:", "",
              *(f"- `{p}`: {m[p]['target']}" for p in protocols), "",
              *header, *rows, "",

@@ -27,10 +27,10 @@ ELEVATION = "th_elevation"  # humerothoracic elevation, the abscissa of every cu
 # Angles (anatomy.isb names) read from every raise: the girdle's, the glenohumeral elevation and the humerus's
 # axial rotation on the scapula in Ludewig's X-Z'-Y'' (in vivo it rotates externally as the arm rises in flexion).
 ANGLES = (ELEVATION, "gh_elevation", "st_upward_rotation", "st_posterior_tilt", "st_protraction", "sc_elevation",
-          "sc_protraction", "gh_xzy_axial_rotation")
+          "sc_protraction", "gh_xzy_flexion", "gh_xzy_axial_rotation")
 METRIC_ANGLES = {"upward_rotation_deg": "st_upward_rotation", "posterior_tilt_deg": "st_posterior_tilt",
                  "clavicle_elevation_deg": "sc_elevation", "gh_elevation_deg": "gh_elevation",
-                 "gh_axial_rotation_deg": "gh_xzy_axial_rotation"}
+                 "gh_xzy_axial_rotation_deg": "gh_xzy_axial_rotation"}
 GRID_DEG = np.arange(0.0, 181.0, 5.0)  # HT elevations the mean curves are drawn on
 # Y-X'-Z'' (anatomy.isb) locks where its middle angle reaches +-90 deg: Y and Z'' then coincide, and the first and
 # last angles trade off against each other (only their sum is defined). Within LOCK_MARGIN_DEG of it a change of the
@@ -131,6 +131,8 @@ def trial_rhythm(series: dict[str, np.ndarray]) -> dict[str, Any]:
     elevation = up[ELEVATION]
     return {
         "max_elevation_deg": float(elevation.max()),
+        # X-Z'-Y'' locks where its middle angle reaches +-90 deg: how near the axial rotation came to it
+        "gh_xzy_flexion_max_deg": float(np.abs(up["gh_xzy_flexion"]).max()),
         "ratio_to_deg": min(RATIO_TO_DEG, float(elevation.max())),
         "gh_st_ratio": gh_st_ratio(elevation, up["gh_elevation"], up["st_upward_rotation"]),
         **dict(zip(("gh_change_deg", "st_change_deg"), changes(elevation, up["gh_elevation"], up["st_upward_rotation"]))),

@@ -11,7 +11,7 @@ PAPER_CLAIM = "ligaments let clavicle and scapula move naturally (no rhythm meas
 GH_ST_GOAL = (1.5, 3.0)  # issue 10: in vivo about 2
 METRIC_LABELS = {"upward_rotation_deg": "scapular upward rotation", "posterior_tilt_deg": "scapular posterior tilt",
                  "clavicle_elevation_deg": "clavicle elevation", "gh_elevation_deg": "GH elevation",
-                 "gh_axial_rotation_deg": "GH axial rotation (X-Z'-Y'', + internal)"}
+                 "gh_xzy_axial_rotation_deg": "GH axial rotation (X-Z'-Y'', + internal)"}
 SEGMENTS_DEG = ((30, 60), (60, 90), (90, 120))  # HT spans over which the GH share of the elevation is told
 
 
@@ -211,8 +211,13 @@ def rhythm_section(m: dict[str, Any]) -> list[str]:
               "cheapest muscle pattern produce, and it varies with the seed.",
               f"- The elbow tip lies {m['tip_off_long_axis_mm']:.1f} mm from the humerus's long axis (reference pose), "
               f"so 30° of axial rotation moves it {2 * m['tip_off_long_axis_mm'] * math.sin(math.radians(15)):.1f} mm: "
-              "the cost hardly sees the humerus turn about its own axis, and that turn (GH axial rotation above) is "
-              "whatever the muscles that raise the arm bring with them; set its rows against the in-vivo column.",
+              "that is all the tip cost sees of the humerus's turn about its own axis (GH axial rotation above), "
+              "which nothing else in the cost asks for. Its change from HT 30° to 120° compares with the in-vivo "
+              "column's; the absolute values also carry the constant offset between the two humerus and scapula "
+              "frames. X-Z'-Y'' locks at ±90° of its middle angle (GH flexion out of the scapular plane); the "
+              "largest reached on the way up in these trials: "
+              + ", ".join(f"{plane} {m[plane]['gh_xzy_flexion_max_deg']:.0f}°" for plane in ("abduction", "flexion")
+                          if plane in m) + ".",
               limits,
               "- Compare the two columns and their p-values before reading a direction into a difference; "
               "the sd of a column is the spread over seeds of one model, not a measurement error.", ""]
