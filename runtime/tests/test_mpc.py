@@ -182,7 +182,7 @@ METRIC_KEYS = [
     "max_force.paper_emf.scapula_spine_distance_m_p",
     *(f"rhythm.{plane}.{key}.{part}" for plane in ("abduction", "flexion")
       for key in ("gh_st_ratio", "upward_rotation_deg", "posterior_tilt_deg", "clavicle_elevation_deg",
-                  "gh_xzy_axial_rotation_deg")
+                  "gh_xzy_axial_rotation_deg", "gh_axial_change_deg")
       for part in ("with", "with_std", "without", "without_std", "p", "in_vivo")),
     # what holds the scapula on the ribs, per condition, and where the tilt was read near gimbal lock
     *(f"rhythm.scapulothoracic.{c}.{key}" for c in ("with", "without")

@@ -81,7 +81,8 @@ def _plane(near_without: dict[str, int]) -> dict:
               "with_n": 8, "without_n": 8}
     per_elevation = {key: {e: 1.0 for e in elevations} for key in ("with", "with_std", "without", "without_std",
                                                                     "p", "in_vivo")}
-    return ({key: dict(scalar) for key in ("max_elevation_deg", "gh_st_ratio", "gh_change_deg", "st_change_deg")}
+    return ({key: dict(scalar) for key in ("max_elevation_deg", "gh_st_ratio", "gh_change_deg", "st_change_deg",
+                                           "gh_axial_change_deg")}
             | {key: per_elevation for key in rhythm.METRIC_ANGLES}
             | {"trials_run": 8, "near_lock": {"posterior_tilt_deg": {"with": {e: 0 for e in elevations},
                                                                      "without": near_without},
@@ -151,6 +152,7 @@ def test_in_vivo_humerus_rotates_externally_on_the_scapula_as_the_arm_rises_in_f
     abduction = rhythm.reference_rhythm("abduction")["at"]["gh_xzy_axial_rotation_deg"]
     assert flexion["120"] - flexion["30"] == pytest.approx(-40.7)
     assert abs(abduction["120"] - abduction["30"]) < 10.0
+    assert rhythm.reference_rhythm("flexion")["gh_axial_change_deg"] == pytest.approx(-40.7)
 
 
 def test_the_tips_lever_about_the_humerus_long_axis_is_read_in_the_world_alike_on_both_sides() -> None:

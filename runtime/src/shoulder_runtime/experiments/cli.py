@@ -592,7 +592,7 @@ def scapulohumeral_rhythm(ctx: Context, runs: Runs) -> dict[str, Any]:
             | {"in_vivo": reference["gh_st_ratio"]},
             **{key: _scalar({k: [t[key] for t in v] for k, v in per_trial.items()})
                | ({"in_vivo": reference[key]} if key in reference else {})
-               for key in ("max_elevation_deg", "gh_change_deg", "st_change_deg")},
+               for key in ("max_elevation_deg", "gh_change_deg", "st_change_deg", "gh_axial_change_deg")},
             **{metric: _per_elevation({k: [t["at"][metric] for t in v] for k, v in per_trial.items()})
                | {"in_vivo": reference["at"][metric]} for metric in rhythm.METRIC_ANGLES},
             "near_lock": {metric: {k: {e: sum(t["near_lock"][metric][e] for t in v) for e in v[0]["near_lock"][metric]}

@@ -90,15 +90,18 @@ def at_elevation(elevation: np.ndarray, values: np.ndarray, target_deg: float) -
     return float(values[i - 1] + fraction * (values[i] - values[i - 1]))
 
 
-def changes(elevation: np.ndarray, glenohumeral: np.ndarray, upward_rotation: np.ndarray) -> tuple[float, float]:
-    """Changes of GH elevation and of scapular upward rotation from HT 30 deg to 120 deg (or the
-    highest reached); nan when less than MIN_RATIO_SPAN_DEG above 30 deg is reached."""
+def span_change(elevation: np.ndarray, values: np.ndarray) -> float:
+    """Change of an angle from HT 30 deg to 120 deg (or the highest reached); nan when less than
+    MIN_RATIO_SPAN_DEG above 30 deg is reached."""
     top = min(RATIO_TO_DEG, float(elevation.max()))
     if top - RATIO_FROM_DEG < MIN_RATIO_SPAN_DEG:
-        return math.nan, math.nan
-    gh = at_elevation(elevation, glenohumeral, top) - at_elevation(elevation, glenohumeral, RATIO_FROM_DEG)
-    st = at_elevation(elevation, upward_rotation, top) - at_elevation(elevation, upward_rotation, RATIO_FROM_DEG)
-    return gh, st
+        return math.nan
+    return at_elevation(elevation, values, top) - at_elevation(elevation, values, RATIO_FROM_DEG)
+
+
+def changes(elevation: np.ndarray, glenohumeral: np.ndarray, upward_rotation: np.ndarray) -> tuple[float, float]:
+    """`span_change` of GH elevation and of scapular upward rotation."""
+    return span_change(elevation, glenohumeral), span_change(elevation, upward_rotation)
 
 
 def gh_st_ratio(elevation: np.ndarray, glenohumeral: np.ndarray, upward_rotation: np.ndarray) -> float:
@@ -136,6 +139,7 @@ def trial_rhythm(series: dict[str, np.ndarray]) -> dict[str, Any]:
         "ratio_to_deg": min(RATIO_TO_DEG, float(elevation.max())),
         "gh_st_ratio": gh_st_ratio(elevation, up["gh_elevation"], up["st_upward_rotation"]),
         **dict(zip(("gh_change_deg", "st_change_deg"), changes(elevation, up["gh_elevation"], up["st_upward_rotation"]))),
+        "gh_axial_change_deg": span_change(elevation, up["gh_xzy_axial_rotation"]),
         "at": {key: {str(e): at_elevation(elevation, up[angle], e) for e in ELEVATIONS_DEG}
                for key, angle in METRIC_ANGLES.items()},
         "near_lock": {key: {str(e): near_lock(at_elevation(elevation, lock_reached(up[middle]), e))
@@ -156,6 +160,7 @@ def reference_rhythm(plane: str) -> dict[str, Any]:
         "gh_st_ratio": gh_st_ratio(elevation, curves["gh_elevation"], curves["st_upward_rotation"]),
         **dict(zip(("gh_change_deg", "st_change_deg"), changes(elevation, curves["gh_elevation"],
                                                                curves["st_upward_rotation"]))),
+        "gh_axial_change_deg": span_change(elevation, curves["gh_xzy_axial_rotation"]),
         "at": {key: {str(e): at_elevation(elevation, curves[angle], e) for e in ELEVATIONS_DEG}
                for key, angle in METRIC_ANGLES.items()},
         "elevation_deg": elevation,

@@ -33,7 +33,8 @@ def _plane_rows(plane: str, m: dict[str, Any]) -> list[str]:
                 f"| {PAPER_CLAIM} | {ratio['in_vivo']:.2f} | {_num(ratio['with'], ratio['with_std'])} "
                 f"| {_num(ratio['without'], ratio['without_std'])} | {p_value(ratio['p'])} |")
     for key, label in (("gh_change_deg", "change of GH elevation over the same span"),
-                       ("st_change_deg", "change of scapular upward rotation over the same span")):
+                       ("st_change_deg", "change of scapular upward rotation over the same span"),
+                       ("gh_axial_change_deg", "change of GH axial rotation (X-Z'-Y'', + internal) over the same span")):
         numbers = m[key]
         rows.append(f"| {label} [deg] (`rhythm.{plane}.{key}`) | - | {numbers['in_vivo']:.1f} "
                     f"| {_deg(numbers['with'], numbers['with_std'])} "
