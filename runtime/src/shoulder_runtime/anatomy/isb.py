@@ -124,13 +124,26 @@ COORDINATES: tuple[Coordinate, ...] = tuple(
 )
 
 
+def tait_bryan_angles(rotation: np.ndarray, first: int, second: int, third: int) -> tuple[float, float, float]:
+    """(a, b, c) radians with rotation = R_first(a) R_second(b) R_third(c) about three distinct axes (0 x, 1 y,
+    2 z), b in [-pi/2, pi/2]. At the lock (|b| = pi/2) the first and third axes coincide: the turn goes to a."""
+    r = rotation
+    parity = 1.0 if (first, second, third) in ((0, 1, 2), (1, 2, 0), (2, 0, 1)) else -1.0
+    b = math.asin(float(np.clip(parity * r[first, third], -1.0, 1.0)))
+    if math.cos(b) < GIMBAL_SIN:
+        return math.atan2(parity * r[third, second], r[second, second]), b, 0.0
+    return (math.atan2(-parity * r[second, third], r[third, third]), b,
+            math.atan2(-parity * r[first, second], r[first, first]))
+
+
 def yxz_angles(rotation: np.ndarray) -> tuple[float, float, float]:
     """(a, b, c) radians with rotation = Ry(a) Rx(b) Rz(c), b in [-pi/2, pi/2]."""
-    r = rotation
-    b = math.asin(float(np.clip(-r[1, 2], -1.0, 1.0)))
-    if math.cos(b) < GIMBAL_SIN:  # Y and Z'' coincide: put the whole turn into a
-        return math.atan2(-r[2, 0], r[0, 0]), b, 0.0
-    return math.atan2(r[0, 2], r[2, 2]), b, math.atan2(r[1, 0], r[1, 1])
+    return tait_bryan_angles(rotation, 1, 0, 2)
+
+
+def xzy_angles(rotation: np.ndarray) -> tuple[float, float, float]:
+    """(a, b, c) radians with rotation = Rx(a) Rz(b) Ry(c), b in [-pi/2, pi/2]."""
+    return tait_bryan_angles(rotation, 0, 2, 1)
 
 
 def yxy_angles(rotation: np.ndarray) -> tuple[float, float, float]:
@@ -140,15 +153,6 @@ def yxy_angles(rotation: np.ndarray) -> tuple[float, float, float]:
     if -math.sin(b) < GIMBAL_SIN:  # arm along the thorax's vertical: no plane; the turn is axial rotation
         return 0.0, b, math.atan2(r[0, 2], r[0, 0])
     return math.atan2(-r[0, 1], -r[2, 1]), b, math.atan2(-r[1, 0], r[1, 2])
-
-
-def xzy_angles(rotation: np.ndarray) -> tuple[float, float, float]:
-    """(a, b, c) radians with rotation = Rx(a) Rz(b) Ry(c), b in [-pi/2, pi/2]."""
-    r = rotation
-    b = math.asin(float(np.clip(-r[0, 1], -1.0, 1.0)))
-    if math.cos(b) < GIMBAL_SIN:  # X and Y'' coincide: put the whole turn into a
-        return math.atan2(-r[1, 2], r[2, 2]), b, 0.0
-    return math.atan2(r[2, 1], r[1, 1]), b, math.atan2(r[0, 2], r[0, 0])
 
 
 _DECOMPOSE = {"YXZ": yxz_angles, "YXY": yxy_angles, "XZY": xzy_angles}
