@@ -217,6 +217,10 @@ def test_experiments_write_every_metric_figure_and_the_report(models: dict[str, 
         for direction in rom["stages"]:  # the ROM is the trials' mean, each trial's its highest settled stage
             trials = rom[f"{direction}_trials"]
             assert len(trials) == experiments.SMOKE.trials and rom[direction] == pytest.approx(np.mean(trials))
+            tops = rom[f"{direction}_top"]  # each trial's most elevated stage and its posture
+            assert [t["settled_deg"] for t in tops] == pytest.approx(trials)
+            assert [t["trial"] for t in tops] == list(range(1, len(trials) + 1))
+            assert all(isinstance(t["st_upward_rotation_deg"], float) for t in tops)
         assert max(s["settled_deg"] for s in rom["stages"]["flexion"]) == rom["flexion_trials"][0]
         for stages in rom["stages"].values():  # what each stage's elevation is made of
             for stage in stages:
@@ -242,6 +246,7 @@ def test_experiments_write_every_metric_figure_and_the_report(models: dict[str, 
     assert report.count("| direction | stage target (deg) | muscles (MPC) |") == protocols  # one per protocol
     assert report.count("scapulothoracic contact keeps the scapula out of the rib cage") == 2  # both conditions have it
     assert report.count("| abduction | 90 deg |") == protocols  # the posture tables' rows of the smoke run's stage
+    assert report.count("Each trial's most elevated stage") == protocols  # and every trial's top stage
     assert f"judged on the `{metrics['rom_deg']['judged_on']}` targets" in report
     figures = sorted(tmp_path.glob("*.png"))
     assert len(figures) >= 8

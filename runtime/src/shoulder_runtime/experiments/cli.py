@@ -269,6 +269,10 @@ def tracking(ctx: Context, runs: Runs) -> dict[str, Any]:
 # on the thorax, and the clavicle's protraction and elevation, which move the GH centre off the centre of the
 # target arc (the arc is drawn around the GH centre at the start).
 ROM_POSTURE_ANGLES = ("gh_elevation", "st_upward_rotation", "sc_protraction", "sc_elevation")
+# What each trial's most elevated stage is made of (rom_deg.<protocol>.<direction>_top): in flexion the trials that
+# stall end with the humerus turned internally and the clavicle protracted (docs/studies/rom-planner-2026-12-22.md).
+ROM_TOP_POSTURE = ("gh_elevation_deg", "gh_axial_rotation_since_rest_deg", "gh_swing_since_rest_deg",
+                   "st_upward_rotation_deg", "sc_protraction_deg")
 
 
 def gh_axial_rotation(model: mujoco.MjModel, skeleton: Skeleton, rest: np.ndarray, poses: np.ndarray, side: str
@@ -352,6 +356,15 @@ def rom_settled(model: mujoco.MjModel, skeleton: Skeleton, run: Run, count: int,
     return elevation, windows, [float(elevation[w].mean()) for w in windows]
 
 
+def rom_top_posture(model: mujoco.MjModel, skeleton: Skeleton, run: Run,
+                    reading: tuple[np.ndarray, list[np.ndarray], list[float]], side: str) -> dict[str, float]:
+    """A trial's most elevated stage (its ROM) and ROM_TOP_POSTURE there, from its `rom_settled` reading."""
+    _, windows, settled = reading
+    top = int(np.argmax(settled))
+    posture = settled_posture(model, skeleton, run, windows[top], side)
+    return {"settled_deg": settled[top]} | {key: posture[key] for key in ROM_TOP_POSTURE}
+
+
 def rom_protocol(ctx: Context, runs: Runs, protocol: str) -> dict[str, Any]:
     """Per direction of one protocol, the ROM (highest settled stage) of every trial with their mean and sd; what
     the first trial's stages are made of, its GH torques at the most elevated stage, and its figures."""
@@ -363,6 +376,8 @@ def rom_protocol(ctx: Context, runs: Runs, protocol: str) -> dict[str, Any]:
             readings = [rom_settled(model, skeleton, runs[protocol, direction, trial], len(angles), ctx.settings,
                                     side) for trial in range(ctx.settings.trials)]
             rom[f"{direction}_trials"] = [max(settled) for _, _, settled in readings]
+            rom[f"{direction}_top"] = [rom_top_posture(model, skeleton, runs[protocol, direction, trial], reading, side)
+                                       | {"trial": trial + 1} for trial, reading in enumerate(readings)]
             rom[direction], rom[f"{direction}_std"] = stats.mean_sd(rom[f"{direction}_trials"])
             run, (elevation, windows, settled) = runs[protocol, direction, 0], readings[0]
             best = int(np.argmax(settled))

@@ -117,9 +117,16 @@ def _rom_protocol(protocol: str, m: dict[str, Any]) -> list[str]:
                        f"{_axial(s)} | {s['st_upward_rotation_deg']:.0f} | {s['sc_protraction_deg']:.0f} | "
                        f"{s['sc_retraction_from_start_deg']:.0f} | {s['sc_elevation_deg']:.0f} | {shift} | "
                        f"{s['target_elevation_from_gh_deg']:.0f} |")
-    return [f"### `{protocol}` targets", "", f"Target -> settled elevation per stage (deg), `{protocol}` targets:", "",
-            *stages, "",
-            f"What the most elevated stage is made of, `{protocol}` targets (ISB angles in degrees, means over the "
+    trials = ["| direction | trial | ROM | GH elevation | GH axial rotation since rest | ST upward rotation | "
+              "SC protraction |", "|---|---|---|---|---|---|---|"]
+    for d in m["stages"]:
+        trials += [f"| {d} | {t['trial']} | {t['settled_deg']:.1f} | {t['gh_elevation_deg']:.0f} | {_axial(t)} | "
+                   f"{t['st_upward_rotation_deg']:.0f} | {t['sc_protraction_deg']:.0f} |" for t in m[f"{d}_top"]]
+    return [f"### `{protocol}` targets", "", f"Target -> settled elevation per stage (deg), `{protocol}` targets, "
+            "trial 1:", "", *stages, "",
+            f"Each trial's most elevated stage, `{protocol}` targets (ISB angles in degrees, means over its settled "
+            "window; GH axial rotation since rest + internal, see below):", "", *trials, "",
+            f"What trial 1's most elevated stage is made of, `{protocol}` targets (ISB angles in degrees, means over the "
             "settled window; the last column is the elevation at which the arm points at the target from the GH "
             "centre where it is, what the tracking goal asks for: below the stage's angle when a fixed target "
             "stays behind a GH centre that moved):", "", *posture, "", AXIAL_NOTE, "",
