@@ -187,7 +187,8 @@ METRIC_KEYS = [
     # what holds the scapula on the ribs, per condition, and where the tilt was read near gimbal lock
     *(f"rhythm.scapulothoracic.{c}.{key}" for c in ("with", "without")
       for key in ("geoms", "against", "frictionless", "ligaments", "deepest_scapula_mm")),
-    *(f"rhythm.{plane}.near_lock.posterior_tilt_deg.{c}" for plane in ("abduction", "flexion") for c in ("with", "without")),
+    *(f"rhythm.{plane}.near_lock.{key}.{c}" for plane in ("abduction", "flexion") for c in ("with", "without")
+      for key in ("posterior_tilt_deg", "gh_xzy_axial_rotation_deg")),
     "rhythm.thorax_in_world", "rhythm.tip_off_long_axis_mm",
     *(f"rhythm.{plane}.gh_xzy_flexion_max_deg" for plane in ("abduction", "flexion")),
     # every band of the runs with ligaments, its worst run, and the failure strain it is read against

@@ -89,6 +89,25 @@ def _plane(near_without: dict[str, int]) -> dict:
                                               "margin_deg": rhythm.LOCK_MARGIN_DEG}})
 
 
+def test_gh_axial_rotation_read_near_its_sequences_lock_is_flagged_and_explained() -> None:
+    """X-Z'-Y'' locks where GH flexion out of the scapular plane nears 90 deg: the axial rotation read there is
+    flagged per trial and the report says why, apart from the scapula's note."""
+    elevation = np.linspace(0.0, 140.0, 141)
+    series = {name: np.zeros_like(elevation) for name in rhythm.ANGLES}
+    series |= {rhythm.ELEVATION: elevation, "gh_xzy_flexion": 0.7 * elevation}
+    trial = rhythm.trial_rhythm(series)
+    assert trial["near_lock"]["gh_xzy_axial_rotation_deg"] == {"30": False, "60": False, "90": False, "120": True}
+    assert trial["near_lock"]["posterior_tilt_deg"] == {"30": False, "60": False, "90": False, "120": False}
+    plane = _plane({e: 0 for e in ("30", "60", "90", "120")})
+    plane["near_lock"]["gh_xzy_axial_rotation_deg"] = {"with": {"30": 0, "60": 0, "90": 0, "120": 2},
+                                                       "without": {"30": 0, "60": 0, "90": 0, "120": 0}}
+    rows = rhythm_report._plane_rows("flexion", plane)
+    axial = [row for row in rows if row.startswith("| GH axial rotation") and " at HT 120" in row]
+    assert len(axial) == 1 and "(gimbal lock: 2 of 8 trials)" in axial[0]
+    note = " ".join(rhythm_report._lock_note("flexion", plane))
+    assert "says little about the humerus's turn" in note and "not a measure of tilt" not in note
+
+
 def test_report_marks_tilt_cells_read_near_gimbal_lock_and_says_why() -> None:
     flagged = _plane({"30": 0, "60": 0, "90": 3, "120": 8})
     rows = rhythm_report._plane_rows("flexion", flagged)
@@ -125,9 +144,10 @@ def test_figure_curves_leave_out_protraction_and_tilt_near_the_lock() -> None:
     curves = rhythm.trial_rhythm(series)["curves"]
     locked = np.abs(0.7 * rhythm.GRID_DEG) > 90.0 - rhythm.LOCK_MARGIN_DEG
     reached = rhythm.GRID_DEG <= 140.0
-    for name in rhythm.LOCKED_CURVES:
+    for name in rhythm.LOCKED_CURVES["st_upward_rotation"]:
         assert np.all(np.isnan(curves[name][locked])) and np.all(curves[name][~locked & reached] == 5.0)
     assert np.all(curves["sc_elevation"][reached] == 5.0)  # other angles are drawn everywhere
+    assert np.all(curves["gh_xzy_axial_rotation"][reached] == 5.0)  # its own sequence's middle angle stayed at 5
 
 
 def test_a_raise_that_passed_near_the_lock_stays_flagged_after_it() -> None:

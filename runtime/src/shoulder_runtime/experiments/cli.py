@@ -601,7 +601,8 @@ def scapulohumeral_rhythm(ctx: Context, runs: Runs) -> dict[str, Any]:
                          f"{ctx.settings.trials} trials with and without ligaments; dashed: Ludewig et al. 2009 "
                          "in-vivo means (no sd in the source). Scapular protraction and posterior tilt are drawn "
                          f"from the trials whose upward rotation has stayed more than {rhythm.LOCK_MARGIN_DEG:g}° "
-                         "from the Y-X'-Z'' gimbal lock up to that elevation (none: no line).")
+                         "from the Y-X'-Z'' gimbal lock up to that elevation, and the GH axial rotation from those "
+                         "whose X-Z'-Y'' flexion has (none: no line).")
         results[plane] = {
             "gh_st_ratio": _scalar({k: [t["gh_st_ratio"] for t in v] for k, v in per_trial.items()})
             | {"in_vivo": reference["gh_st_ratio"]},

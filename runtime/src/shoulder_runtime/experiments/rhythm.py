@@ -37,11 +37,12 @@ GRID_DEG = np.arange(0.0, 181.0, 5.0)  # HT elevations the mean curves are drawn
 # bone's orientation moves them 1/cos(middle) times as much (3.9x at 75 deg), so the scapula's protraction and
 # posterior tilt read there describe the decomposition, not a tilt; once a raise has come that near, the spine axis
 # may have tipped past the vertical and the two keep the ~180 deg they swung through, so they are flagged from
-# there on up. Metric -> the middle angle of its sequence.
+# there on up. X-Z'-Y'' locks alike where GH flexion out of the scapular plane reaches +-90 deg: X and Y'' coincide and
+# the humerus's axial rotation trades off against its abduction. Metric -> the middle angle of its sequence.
 LOCK_MARGIN_DEG = 15.0
-LOCKED_BY = {"posterior_tilt_deg": "st_upward_rotation"}
-# Curves (ANGLES) that are the first and last angles of that sequence, and its middle one.
-LOCKED_CURVES, LOCKING_CURVE = ("st_protraction", "st_posterior_tilt"), "st_upward_rotation"
+LOCKED_BY = {"posterior_tilt_deg": "st_upward_rotation", "gh_xzy_axial_rotation_deg": "gh_xzy_flexion"}
+# Per sequence, its middle angle's curve (ANGLES) -> the curves of the angles that lock with it, which figures leave out.
+LOCKED_CURVES = {"st_upward_rotation": ("st_protraction", "st_posterior_tilt"), "gh_xzy_flexion": ("gh_xzy_axial_rotation",)}
 
 
 def reference() -> dict[str, Any]:
@@ -111,7 +112,7 @@ def gh_st_ratio(elevation: np.ndarray, glenohumeral: np.ndarray, upward_rotation
 
 
 def near_lock(middle_deg: float) -> bool:
-    """Whether a Y-X'-Z'' middle angle lies within LOCK_MARGIN_DEG of the gimbal lock (False where unread)."""
+    """Whether a sequence's middle angle lies within LOCK_MARGIN_DEG of the gimbal lock (False where unread)."""
     return math.isfinite(middle_deg) and abs(middle_deg) > 90.0 - LOCK_MARGIN_DEG
 
 
@@ -120,12 +121,15 @@ def lock_reached(middle_deg: np.ndarray) -> np.ndarray:
     return np.maximum.accumulate(np.abs(middle_deg))
 
 
-def unlocked_curves(curves: dict[str, np.ndarray], reached_deg: np.ndarray) -> dict[str, np.ndarray]:
-    """`curves` with LOCKED_CURVES blanked (nan) from where the trial's LOCKING_CURVE came near the lock
-    (`reached_deg`: `lock_reached` on the same grid), so a figure's mean of them is taken over the other trials."""
-    locked = np.array([near_lock(float(v)) for v in reached_deg], dtype=bool)
-    return {name: np.where(locked, np.nan, values) if name in LOCKED_CURVES else values
-            for name, values in curves.items()}
+def unlocked_curves(curves: dict[str, np.ndarray], reached_deg: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+    """`curves` with each LOCKED_CURVES entry's curves blanked (nan) from where the trial's middle angle came near the
+    lock (`reached_deg[middle]`: `lock_reached` on the same grid), so a figure's mean of them is taken over the other
+    trials."""
+    blanked = dict(curves)
+    for middle, locked_names in LOCKED_CURVES.items():
+        locked = np.array([near_lock(float(v)) for v in reached_deg[middle]], dtype=bool)
+        blanked |= {name: np.where(locked, np.nan, curves[name]) for name in locked_names}
+    return blanked
 
 
 def trial_rhythm(series: dict[str, np.ndarray]) -> dict[str, Any]:
@@ -146,8 +150,8 @@ def trial_rhythm(series: dict[str, np.ndarray]) -> dict[str, Any]:
                             for e in ELEVATIONS_DEG} for key, middle in LOCKED_BY.items()},
         "curves": unlocked_curves({name: np.array([at_elevation(elevation, up[name], e) for e in GRID_DEG])
                                    for name in ANGLES if name != ELEVATION},
-                                  np.array([at_elevation(elevation, lock_reached(up[LOCKING_CURVE]), e)
-                                            for e in GRID_DEG])),
+                                  {middle: np.array([at_elevation(elevation, lock_reached(up[middle]), e)
+                                                     for e in GRID_DEG]) for middle in LOCKED_CURVES}),
     }
 
 

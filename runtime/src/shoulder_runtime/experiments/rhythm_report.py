@@ -63,14 +63,25 @@ def _lock_note(plane: str, m: dict[str, Any]) -> list[str]:
     if not flagged:
         return []
     labels = " and ".join(METRIC_LABELS[key] for key in sorted(flagged))
-    return [f"(gimbal lock: k of n trials) marks {labels} read where, or after, the scapula's upward rotation came "
-            f"within {m['near_lock']['margin_deg']:g}° of 90° on the way up in k trials: there ISB's Y-X'-Z'' nearly "
-            "locks, its first "
-            "and last axes (protraction, posterior tilt) almost coincide, and the two angles trade off against each "
-            "other (only their sum is defined), and past it they keep the ~180° they swung through, so such a "
-            "value is not a measure of tilt. The upward rotation "
-            "beside it is the elevation of the scapular spine axis (TS to AA) above the thorax's transverse plane, "
-            "at most 90°: a spine that tips over the vertical reads as less, and so does the ST change of GH:ST.", ""]
+    return [f"(gimbal lock: k of n trials) marks {labels} read where, or after, the middle angle of its sequence "
+            f"came within {m['near_lock']['margin_deg']:g}° of 90° on the way up in k trials.",
+            *(LOCK_NOTES[key] for key in sorted(flagged)), ""]
+
+
+# Per metric that can be read near its sequence's lock (rhythm.LOCKED_BY): what the lock does to it.
+LOCK_NOTES = {
+    "posterior_tilt_deg": (
+        "Scapular posterior tilt: the middle angle is the scapula's upward rotation; there ISB's Y-X'-Z'' nearly "
+        "locks, its first and last axes (protraction, posterior tilt) almost coincide, and the two angles trade off "
+        "against each other (only their sum is defined), and past it they keep the ~180° they swung through, so "
+        "such a value is not a measure of tilt. The upward rotation beside it is the elevation of the scapular "
+        "spine axis (TS to AA) above the thorax's transverse plane, at most 90°: a spine that tips over the "
+        "vertical reads as less, and so does the ST change of GH:ST."),
+    "gh_xzy_axial_rotation_deg": (
+        "GH axial rotation: the middle angle of X-Z'-Y'' is the humerus's flexion out of the scapular plane; near "
+        "90° its first and last axes (abduction, axial rotation) almost coincide and trade off against each other, "
+        "so such a value says little about the humerus's turn about its own axis."),
+}
 
 
 def _num(value: float | None, sd: float | None) -> str:
