@@ -190,7 +190,6 @@ METRIC_KEYS = [
     *(f"rhythm.{plane}.near_lock.{key}.{c}" for plane in ("abduction", "flexion") for c in ("with", "without")
       for key in ("posterior_tilt_deg", "gh_xzy_axial_rotation_deg")),
     "rhythm.thorax_in_world", "rhythm.tip_off_long_axis_mm",
-    *(f"rhythm.{plane}.gh_xzy_flexion_max_deg" for plane in ("abduction", "flexion")),
     # every band of the runs with ligaments, its worst run, and the failure strain it is read against
     *(f"ligament_load.{key}" for key in ("bands", "over_failure_strain", "failure_strain", "failure_source",
                                          "every_steps")),

@@ -100,19 +100,19 @@ ROM_STAGES_DEG = {"abduction": (30, 60, 90, 120, 150, 180), "flexion": (30, 60, 
 # trial (seed), `trials` of them: single runs split between two outcomes.
 FULL = Settings("full", static_s=3.0, raise_s=3.0, rom_angles=ROM_STAGES_DEG, rom_hold_s=0.8, rom_final_hold_s=2.4,
                 trials=8, rhythm_raise_s=4.0, rhythm_hold_s=0.5)
-# The quick run steps the ROM targets through the full run's stages, held shorter, over fewer trials. With 60 deg steps (60, 120, 180)
-# the target's jump itself decided the flexion ROM: on seeds 0-14, 4 of 15 quick runs stalled at 102-114 deg (a
-# scapula slid forward at the 60 -> 120 step tightens the posterior capsule, about 900 N against 16-17 N m), none
-# of the full run's; over seeds 0-9, 30 deg steps held 0.6 s gave 154.2 +- 2.4 deg, none stalled, against 137.4 +-
-# 26.9, and the full run 157.8 +- 5.3 (session 9, main e2be9ff: `tools/rom_seeds.py run out/shoulder.xml --settings
-# quick --directions flexion --seeds 0 1 2 3 4 5 6 7 8 9 --angles 30 60 90 120 150 180 --hold 0.6`, from before
-# the last stage was held longer: add `--final-hold 0.6`).
+# The quick run steps the ROM targets through the full run's stages, held shorter, over fewer trials. With 60 deg
+# steps (60, 120, 180) the target's jump itself decided the flexion ROM: on seeds 0-14, 4 of 15 quick runs stalled at
+# 102-114 deg (a scapula slid forward at the 60 -> 120 step tightens the posterior capsule, about 900 N against 16-17
+# N m), none of the full run's; over seeds 0-9, 30 deg steps held 0.6 s gave 154.2 +- 2.4 deg, none stalled, against
+# 137.4 +- 26.9, and the full run 157.8 +- 5.3 (session 9, main e2be9ff: `tools/rom_seeds.py run out/shoulder.xml
+# --settings quick --directions flexion --seeds 0 1 2 3 4 5 6 7 8 9 --angles 30 60 90 120 150 180 --hold 0.6`, from
+# before the last stage was held longer: add `--final-hold 0.6`).
 QUICK = Settings("quick", static_s=1.5, raise_s=2.0, rom_angles=ROM_STAGES_DEG, rom_hold_s=0.6, rom_final_hold_s=1.8,
                  trials=3, rhythm_raise_s=2.0, rhythm_hold_s=0.3)
 # Only for tests: every key and figure, numbers meaningless.
 SMOKE = Settings("smoke", static_s=0.3, raise_s=1.5,
-                 rom_angles={"abduction": (90,), "flexion": (90,), "extension": (45,)}, rom_hold_s=0.3, rom_final_hold_s=0.3, trials=2, rhythm_raise_s=0.6, rhythm_hold_s=0.1,
-                 planner={"horizon_s": 0.1})
+                 rom_angles={"abduction": (90,), "flexion": (90,), "extension": (45,)}, rom_hold_s=0.3,
+                 rom_final_hold_s=0.3, trials=2, rhythm_raise_s=0.6, rhythm_hold_s=0.1, planner={"horizon_s": 0.1})
 # The default (gradient) planner is deterministic: its trials would be one run repeated. With
 # noisy copies of the nominal tried beside the line search, each seeded by its trial, the trials
 # are independent samples of the controller (4: the planner's documented setting, 16 % more rollouts).
@@ -376,8 +376,9 @@ def rom_protocol(ctx: Context, runs: Runs, protocol: str) -> dict[str, Any]:
             readings = [rom_settled(model, skeleton, runs[protocol, direction, trial], len(angles), ctx.settings,
                                     side) for trial in range(ctx.settings.trials)]
             rom[f"{direction}_trials"] = [max(settled) for _, _, settled in readings]
-            rom[f"{direction}_top"] = [rom_top_posture(model, skeleton, runs[protocol, direction, trial], reading, side)
-                                       | {"trial": trial + 1} for trial, reading in enumerate(readings)]
+            rom[f"{direction}_top"] = [rom_top_posture(model, skeleton, runs[protocol, direction, trial], reading,
+                                                       side) | {"trial": trial + 1}
+                                       for trial, reading in enumerate(readings)]
             rom[direction], rom[f"{direction}_std"] = stats.mean_sd(rom[f"{direction}_trials"])
             run, (elevation, windows, settled) = runs[protocol, direction, 0], readings[0]
             best = int(np.argmax(settled))
@@ -615,7 +616,6 @@ def scapulohumeral_rhythm(ctx: Context, runs: Runs) -> dict[str, Any]:
                                    for k, v in per_trial.items()} for metric in rhythm.LOCKED_BY}
             | {"margin_deg": rhythm.LOCK_MARGIN_DEG},
             "trials_run": ctx.settings.trials,
-            "gh_xzy_flexion_max_deg": max(t["gh_xzy_flexion_max_deg"] for v in per_trial.values() for t in v),
             "trials": {k: [{key: value for key, value in t.items() if key != "curves"} for t in v]
                        for k, v in per_trial.items()},
         }

@@ -138,8 +138,6 @@ def trial_rhythm(series: dict[str, np.ndarray]) -> dict[str, Any]:
     elevation = up[ELEVATION]
     return {
         "max_elevation_deg": float(elevation.max()),
-        # X-Z'-Y'' locks where its middle angle reaches +-90 deg: how near the axial rotation came to it
-        "gh_xzy_flexion_max_deg": float(np.abs(up["gh_xzy_flexion"]).max()),
         "ratio_to_deg": min(RATIO_TO_DEG, float(elevation.max())),
         "gh_st_ratio": gh_st_ratio(elevation, up["gh_elevation"], up["st_upward_rotation"]),
         **dict(zip(("gh_change_deg", "st_change_deg"), changes(elevation, up["gh_elevation"], up["st_upward_rotation"]))),

@@ -226,10 +226,7 @@ def rhythm_section(m: dict[str, Any]) -> list[str]:
               "that is all the tip cost sees of the humerus's turn about its own axis (GH axial rotation above), "
               "which nothing else in the cost asks for. Its change from HT 30° to 120° compares with the in-vivo "
               "column's; the absolute values also carry the constant offset between the two humerus and scapula "
-              "frames. X-Z'-Y'' locks at ±90° of its middle angle (GH flexion out of the scapular plane); the "
-              "largest reached on the way up in these trials: "
-              + ", ".join(f"{plane} {m[plane]['gh_xzy_flexion_max_deg']:.0f}°" for plane in ("abduction", "flexion")
-                          if plane in m) + ".",
+              "frames (a cell read near X-Z'-Y'''s lock is marked, as the tilt's near Y-X'-Z'''s).",
               limits,
               "- Compare the two columns and their p-values before reading a direction into a difference; "
               "the sd of a column is the spread over seeds of one model, not a measurement error.", ""]
