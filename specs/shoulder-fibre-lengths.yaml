@@ -51,7 +51,19 @@ modify:
         optimal_source: "AMMR ArmModelMuscleParameters.any (AMMR 2.2 arm data), l_opt 0.065 m (as in this muscle's volume source)"
         reference_normalized: 0.9951
         reference_source: "MoBL-ARMS 4.1 (Holzbaur et al. 2005; pyomeca/biobuddy examples/models/MOBL_ARMS_41.osim, commit 3f598b39), its path in myo-sim's MyoArm (PyPI myo-sim 0.2.4) at qpos 0, rigid tendon and constant-thickness pennation: INFSP: l_opt 0.0755 m, l_s 0.0308 m, pennation 0.332 rad, path 0.1018 m -> 0.9951; computed by tools/passive_muscle_lengths.py"
-    - name: subscapularis_r
+    - name: subscapularis_superior_r
+      fibre_length:
+        optimal_m: 0.08
+        optimal_source: "AMMR ArmModelMuscleParameters.any (AMMR 2.2 arm data), l_opt 0.08 m (as in this muscle's volume source)"
+        reference_normalized: 0.9442
+        reference_source: "MoBL-ARMS 4.1 (Holzbaur et al. 2005; pyomeca/biobuddy examples/models/MOBL_ARMS_41.osim, commit 3f598b39), its path in myo-sim's MyoArm (PyPI myo-sim 0.2.4) at qpos 0, rigid tendon and constant-thickness pennation: SUBSC: l_opt 0.0873 m, l_s 0.0330 m, pennation 0.349 rad, path 0.1098 m -> 0.9442; computed by tools/passive_muscle_lengths.py"
+    - name: subscapularis_middle_r
+      fibre_length:
+        optimal_m: 0.08
+        optimal_source: "AMMR ArmModelMuscleParameters.any (AMMR 2.2 arm data), l_opt 0.08 m (as in this muscle's volume source)"
+        reference_normalized: 0.9442
+        reference_source: "MoBL-ARMS 4.1 (Holzbaur et al. 2005; pyomeca/biobuddy examples/models/MOBL_ARMS_41.osim, commit 3f598b39), its path in myo-sim's MyoArm (PyPI myo-sim 0.2.4) at qpos 0, rigid tendon and constant-thickness pennation: SUBSC: l_opt 0.0873 m, l_s 0.0330 m, pennation 0.349 rad, path 0.1098 m -> 0.9442; computed by tools/passive_muscle_lengths.py"
+    - name: subscapularis_inferior_r
       fibre_length:
         optimal_m: 0.08
         optimal_source: "AMMR ArmModelMuscleParameters.any (AMMR 2.2 arm data), l_opt 0.08 m (as in this muscle's volume source)"

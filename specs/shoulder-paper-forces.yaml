@@ -26,7 +26,9 @@ modify:
     - {name: deltoid_spinal_r, fmax_n: 32.6, fmax_n_source: "Sahara et al., Table III, EMF of \"deltoideus pars spinalis\""}
     - {name: supraspinatus_r, fmax_n: 146.0, fmax_n_source: "Sahara et al., Table III, EMF of \"supraspinatus\""}
     - {name: infraspinatus_r, fmax_n: 140.0, fmax_n_source: "Sahara et al., Table III, EMF of \"infraspinatus\""}
-    - {name: subscapularis_r, fmax_n: 417.0, fmax_n_source: "Sahara et al., Table III, EMF of \"subscapularis\""}
+    - {name: subscapularis_superior_r, fmax_n: 106.220, fmax_n_source: "Sahara et al., Table III, EMF of \"subscapularis\" 417.0 N x Seth's share 36.53/143.41"}
+    - {name: subscapularis_middle_r, fmax_n: 131.750, fmax_n_source: "Sahara et al., Table III, EMF of \"subscapularis\" 417.0 N x Seth's share 45.31/143.41"}
+    - {name: subscapularis_inferior_r, fmax_n: 179.030, fmax_n_source: "Sahara et al., Table III, EMF of \"subscapularis\" 417.0 N x Seth's share 61.57/143.41"}
     - {name: teres_minor_r, fmax_n: 79.6, fmax_n_source: "Sahara et al., Table III, EMF of \"teres minor\""}
     - {name: teres_major_r, fmax_n: 98.5, fmax_n_source: "Sahara et al., Table III, EMF of \"teres major\""}
     - {name: pectoralis_major_clavicular_r, fmax_n: 176.0, fmax_n_source: "Sahara et al., Table III, EMF of \"pectoralis major pars clavicularis\""}

@@ -1,5 +1,5 @@
 # shoulder-build default model: the human shoulder complex (thorax, clavicle, scapula, humerus),
-# 9 ligaments (the paper's 7, the conoid, the costoclavicular) and 20 muscles (23 strands) per side and
+# 9 ligaments (the paper's 7, the conoid, the costoclavicular) and 20 muscles (25 strands) per side and
 # bone contacts, after the paper "Construction of Musculoskeletal Simulation for Shoulder Complex with
 # Ligaments and Its Validation via Model Predictive Control". Right side described; the compiler mirrors it.
 #
@@ -9,7 +9,7 @@
 #          torso/assets/myotorso_chain.xml (MoBL paths converted to MuJoCo); site names as there
 #   WU   = pyomeca/biobuddy examples/models/Wu_Shoulder_Model_via_points (Wu 2016, MoBL frames)
 #   SETH = opensim-core ThoracoscapularShoulderModel.osim (Seth et al. 2019, Front Neurorobot 13:90; commit 0435b081d),
-#          for volume shares and the scapulothoracic attachments named so; shoulder-anatomy compares
+#          for volume shares, the scapulothoracic and subscapularis attachments named so; shoulder-anatomy compares
 #          the scapulothoracic moment arms with its paths (runtime anatomy/seth_peer.py)
 #   AMMR = AnyBody/ammr Body/AAUHuman/Arm/ArmData1.1/ArmModelMuscleParameters.any (volumes in ml = cm3)
 #   digitised = picked on the myo-sim meshes (nearest surface point to the named landmark)
@@ -164,10 +164,13 @@ sites:
   - {name: infraspinatus_via1_r, bone: scapula_r, pos: [-0.048612, -0.039868, -0.009135], source: "MS INFSP-P2 [lifted 1.0 mm to 5 mm outside the surface]"}
   - {name: infraspinatus_side1_r, bone: humerus_r, pos: [-0.02012, 0.02083, 0.01693], source: "MS infsp_new_sidesite (posterosuperior of the head, 33 mm from the humeral_head_r centre; selects the posterior side of humeral_head_r)"}
   - {name: infraspinatus_insertion_r, bone: humerus_r, pos: [-0.009478, 0.004791, 0.026209], source: "MS INFSP-P1 [lifted 1.8 mm to 2 mm outside the surface]"}
-  - {name: subscapularis_origin_r, bone: scapula_r, pos: [-0.071867, -0.039771, -0.065049], source: "MS SUBSC-P3 [lifted 0.7 mm to 2 mm outside the surface]"}
-  - {name: subscapularis_via1_r, bone: scapula_r, pos: [-0.01831, -0.05223, -0.02457], source: "MS SUBSC-P2"}
+  - {name: subscapularis_superior_origin_r, bone: scapula_r, pos: [-0.078935, -0.031195, -0.090187], source: "SETH Subscapularis3-P1 [-0.07879, -0.031271, -0.090268], Subscapularis_S's origin in the subscapular fossa [lifted 2.2 mm to 2 mm outside the surface]"}
+  - {name: subscapularis_superior_insertion_r, bone: humerus_r, pos: [0.017609, -0.000316, -0.011572], source: "SETH Subscapularis3-P2 [0.018, -0.00023, -0.012], Subscapularis_S's insertion on the lesser tuberosity [lifted 2.6 mm to 2 mm outside the surface]"}
+  - {name: subscapularis_middle_origin_r, bone: scapula_r, pos: [-0.083686, -0.054867, -0.074705], source: "SETH Subscapularis4-P1 [-0.08357, -0.054912, -0.074744], Subscapularis_M's origin in the subscapular fossa [lifted 2.1 mm to 2 mm outside the surface]"}
+  - {name: subscapularis_middle_insertion_r, bone: humerus_r, pos: [0.013685, 0.001134, -0.018594], source: "SETH Subscapularis4-P2 [0.016391, 0.000958, -0.019435], Subscapularis_M's insertion on the lesser tuberosity [lifted 4.8 mm to 2 mm outside the surface]"}
+  - {name: subscapularis_inferior_origin_r, bone: scapula_r, pos: [-0.096701, -0.097479, -0.084967], source: "SETH Subscapularis9-P1 [-0.095069, -0.097654, -0.08537], Subscapularis_I's origin in the subscapular fossa [lifted 3.7 mm to 2 mm outside the surface]"}
+  - {name: subscapularis_inferior_insertion_r, bone: humerus_r, pos: [0.010723, -0.003007, -0.019141], source: "SETH Subscapularis9-P2 [0.010984, -0.003407, -0.019526], Subscapularis_I's insertion on the lesser tuberosity [lifted 2.6 mm to 2 mm outside the surface]"}
   - {name: subscapularis_side1_r, bone: humerus_r, pos: [0.014448, 0.010987, -0.010121], source: "MS SUBSCAP_ellipsoid_SUBSC_1_sidesite"}
-  - {name: subscapularis_insertion_r, bone: humerus_r, pos: [0.015639, 0.008295, -0.01381], source: "MS SUBSC-P1 [lifted 1.7 mm to 2 mm outside the surface]"}
   - {name: teres_minor_origin_r, bone: scapula_r, pos: [-0.097977, -0.079946, -0.053127], source: "MS TMIN-P3 [lifted 2.0 mm to 2 mm outside the surface]"}
   - {name: teres_minor_via1_r, bone: scapula_r, pos: [-0.098223, -0.080161, -0.044562], source: "MS TMIN-P2 [lifted 4.5 mm to 5 mm outside the surface]"}
   - {name: teres_minor_insertion_r, bone: humerus_r, pos: [-0.001226, -0.013633, 0.024367], source: "MS TMIN-P1 [lifted 3.0 mm (not 2) to 3 mm outside the surface, so that it lies outside humeral_head_r: 25.3 mm from its centre]"}
@@ -458,12 +461,27 @@ muscles:
     pennation_deg: 0.0
     paper_fmax_n: 140.0
     source: "MS INFSP path (MoBL) sites; wraps on the head sphere humeral_head_r, like the MoBL head wrap INFSP_and_TMIN_hum_head (kept in MS humerus_r as INFSP_and_TMIN_hum_head_ellipsoid, r 0.02), instead of MS infsp_new_cylinder, with which the path cut the humeral head 4.5-5.5 mm deep in 45 deg internal rotation and 150 deg flexion; reference length 0.3 mm longer"
-  - name: subscapularis_r
-    path: [subscapularis_origin_r, subscapularis_via1_r, {wrap: subscapularis_sphere_r, sidesite: subscapularis_side1_r}, subscapularis_insertion_r]
-    volume: {volume_cm3: 120.0, source: "AMMR ArmModelMuscleParameters.any (AMMR 2.2 arm data: VU Amsterdam shoulder study and the sources in its header): subscapularis 120 ml; l_opt 0.08 m"}
+  - name: subscapularis_superior_r
+    strand_of: subscapularis_r
+    path: [subscapularis_superior_origin_r, {wrap: subscapularis_sphere_r, sidesite: subscapularis_side1_r}, subscapularis_superior_insertion_r]
+    volume: {volume_cm3: 30.57, source: "AMMR ArmModelMuscleParameters.any (AMMR 2.2 arm data: VU Amsterdam shoulder study and the sources in its header): subscapularis 120 ml x the SETH Fmax*l_opt share of Subscapularis_S, 36.53/143.41 (S 540.4 N x 0.0676 m, M 609.0 N x 0.0744 m, I 854.0 N x 0.0721 m); l_opt 0.08 m"}
     pennation_deg: 4.0
-    paper_fmax_n: 417.0
-    source: "MS SUBSC path (MoBL). Ackland flexion: follows MoBL (0.5 mm RMS): -4 mm at 10 deg rising to +10 at 120, where Ackland's sub-regions run from +9.5..+28.5 down to -3; without the scapula-fixed via SUBSC-P2 the path cuts the scapula (3.5 mm, over the 3 mm limit), so the MoBL path stays; one line cannot take the superior (flexor) and inferior fibres"
+    paper_fmax_n: 106.220
+    source: "SETH Subscapularis_S: its origin and insertion, wrapped on the subscapularis sphere subscapularis_sphere_r (MS SUBSCAP ellipsoid) instead of Seth's scapula-fixed cylinder and head sphere (MuJoCo takes one wrap between two sites). The subscapularis has superior, middle and inferior parts whose moment arms differ in sign (Ackland et al. 2008: in flexion the superior part flexes +28.5 mm at 10 deg, the inferior +9.5; at 120 deg of abduction the superior abducts less than the inferior adducts), which one line cannot take, so it is three strands as Seth 2019 models it, the volume shared by Seth's Fmax*l_opt shares as for the serratus, rhomboids and trapezius; the MS SUBSC single path (origin SUBSC-P3 with the scapula-fixed via SUBSC-P2) had 8.3 mm RMS against Ackland's abduction mean and 14.5 in flexion. Ackland abduction: the strands' mean follows Ackland's (1.6 mm RMS), but their order at 10 deg is the reverse of the sub-regions' (superior -2.1, middle +1.9, inferior +4.2 mm against +5.0, +0.5, -2.5), converging by 50 deg. MoBL abduction: MoBL's single SUBSC abducts up to about 60 deg (+11.7 mm at 20 deg), where Ackland's mean and the strands adduct from about 20 deg. Ackland flexion: the strands follow MoBL (1.4 mm RMS), -1.3 mm at 10 deg rising to +9.4 at 120, against Ackland's mean +19.7 falling to -3.0; every strand rises (superior +1.9 to +9.7, inferior -5.8 to +8.3), on the humeral head sphere (humeral_head_r, Seth's hhead) alike, and 15.6 mm RMS on Seth's scapula-fixed cylinder (Subscapuralis) instead: no peer line gives Ackland's superior part's +28.5 mm at 10 deg"
+  - name: subscapularis_middle_r
+    strand_of: subscapularis_r
+    path: [subscapularis_middle_origin_r, {wrap: subscapularis_sphere_r, sidesite: subscapularis_side1_r}, subscapularis_middle_insertion_r]
+    volume: {volume_cm3: 37.91, source: "AMMR ArmModelMuscleParameters.any (AMMR 2.2 arm data: VU Amsterdam shoulder study and the sources in its header): subscapularis 120 ml x the SETH Fmax*l_opt share of Subscapularis_M, 45.31/143.41 (S 540.4 N x 0.0676 m, M 609.0 N x 0.0744 m, I 854.0 N x 0.0721 m); l_opt 0.08 m"}
+    pennation_deg: 4.0
+    paper_fmax_n: 131.750
+    source: "SETH Subscapularis_M: its origin and insertion, wrapped on the subscapularis sphere subscapularis_sphere_r (MS SUBSCAP ellipsoid) instead of Seth's scapula-fixed cylinder and head sphere (MuJoCo takes one wrap between two sites). The subscapularis has superior, middle and inferior parts whose moment arms differ in sign (Ackland et al. 2008: in flexion the superior part flexes +28.5 mm at 10 deg, the inferior +9.5; at 120 deg of abduction the superior abducts less than the inferior adducts), which one line cannot take, so it is three strands as Seth 2019 models it, the volume shared by Seth's Fmax*l_opt shares as for the serratus, rhomboids and trapezius; the MS SUBSC single path (origin SUBSC-P3 with the scapula-fixed via SUBSC-P2) had 8.3 mm RMS against Ackland's abduction mean and 14.5 in flexion. Ackland abduction: the strands' mean follows Ackland's (1.6 mm RMS), but their order at 10 deg is the reverse of the sub-regions' (superior -2.1, middle +1.9, inferior +4.2 mm against +5.0, +0.5, -2.5), converging by 50 deg. MoBL abduction: MoBL's single SUBSC abducts up to about 60 deg (+11.7 mm at 20 deg), where Ackland's mean and the strands adduct from about 20 deg. Ackland flexion: the strands follow MoBL (1.4 mm RMS), -1.3 mm at 10 deg rising to +9.4 at 120, against Ackland's mean +19.7 falling to -3.0; every strand rises (superior +1.9 to +9.7, inferior -5.8 to +8.3), on the humeral head sphere (humeral_head_r, Seth's hhead) alike, and 15.6 mm RMS on Seth's scapula-fixed cylinder (Subscapuralis) instead: no peer line gives Ackland's superior part's +28.5 mm at 10 deg"
+  - name: subscapularis_inferior_r
+    strand_of: subscapularis_r
+    path: [subscapularis_inferior_origin_r, {wrap: subscapularis_sphere_r, sidesite: subscapularis_side1_r}, subscapularis_inferior_insertion_r]
+    volume: {volume_cm3: 51.52, source: "AMMR ArmModelMuscleParameters.any (AMMR 2.2 arm data: VU Amsterdam shoulder study and the sources in its header): subscapularis 120 ml x the SETH Fmax*l_opt share of Subscapularis_I, 61.57/143.41 (S 540.4 N x 0.0676 m, M 609.0 N x 0.0744 m, I 854.0 N x 0.0721 m); l_opt 0.08 m"}
+    pennation_deg: 4.0
+    paper_fmax_n: 179.030
+    source: "SETH Subscapularis_I: its origin and insertion, wrapped on the subscapularis sphere subscapularis_sphere_r (MS SUBSCAP ellipsoid) instead of Seth's scapula-fixed cylinder and head sphere (MuJoCo takes one wrap between two sites). The subscapularis has superior, middle and inferior parts whose moment arms differ in sign (Ackland et al. 2008: in flexion the superior part flexes +28.5 mm at 10 deg, the inferior +9.5; at 120 deg of abduction the superior abducts less than the inferior adducts), which one line cannot take, so it is three strands as Seth 2019 models it, the volume shared by Seth's Fmax*l_opt shares as for the serratus, rhomboids and trapezius; the MS SUBSC single path (origin SUBSC-P3 with the scapula-fixed via SUBSC-P2) had 8.3 mm RMS against Ackland's abduction mean and 14.5 in flexion. Ackland abduction: the strands' mean follows Ackland's (1.6 mm RMS), but their order at 10 deg is the reverse of the sub-regions' (superior -2.1, middle +1.9, inferior +4.2 mm against +5.0, +0.5, -2.5), converging by 50 deg. MoBL abduction: MoBL's single SUBSC abducts up to about 60 deg (+11.7 mm at 20 deg), where Ackland's mean and the strands adduct from about 20 deg. Ackland flexion: the strands follow MoBL (1.4 mm RMS), -1.3 mm at 10 deg rising to +9.4 at 120, against Ackland's mean +19.7 falling to -3.0; every strand rises (superior +1.9 to +9.7, inferior -5.8 to +8.3), on the humeral head sphere (humeral_head_r, Seth's hhead) alike, and 15.6 mm RMS on Seth's scapula-fixed cylinder (Subscapuralis) instead: no peer line gives Ackland's superior part's +28.5 mm at 10 deg"
   - name: teres_minor_r
     path: [teres_minor_origin_r, teres_minor_via1_r, {wrap: humeral_head_r, sidesite: teres_minor_side1_r}, teres_minor_insertion_r]
     volume: {volume_cm3: 21.672, source: "AMMR ArmModelMuscleParameters.any (AMMR 2.2 arm data: VU Amsterdam shoulder study and the sources in its header): teres_minor 21.672 ml; l_opt 0.07 m"}

@@ -90,7 +90,9 @@ def test_length_range_check_holds_the_fibre_rule(fibre_model: Path, tmp_path: Pa
     paths) and fails it once one cited number disagrees with the compiled lengthrange."""
     outcome = check_length_ranges(load_subject(fibre_model))
     assert outcome.passed, outcome.message
-    assert outcome.numbers["fibre_length_muscles"] == 44
+    # every right muscle the spec gives a fibre_length, mirrored onto the left side
+    cited = FIBRE_SPEC.read_text().count("      fibre_length:\n")
+    assert cited > 0 and outcome.numbers["fibre_length_muscles"] == 2 * cited
     raw = json.loads(fibre_model.with_suffix(".report.json").read_text())
     row = next(r for r in raw["muscles"] if r["name"] == "deltoid_clavicular_r")
     row["fibre_length"]["reference_normalized"] += 0.01
