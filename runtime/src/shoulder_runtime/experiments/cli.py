@@ -123,7 +123,10 @@ TRIAL_PLANNER = {"method": "gradient", "explore": 4}
 # stages held as above; `tools/rom_seeds.py run out/shoulder.xml --seeds 30 31 32 33 34 35 36 37 --name C --planner
 # '{"horizon_s": 0.24, "knots": 2}'`, then `compare`): flexion rose in quick (+16.1 deg held, p 0.004; +13.0 linear,
 # p 0.001) but not significantly in full (+6.4, p 0.26; +6.2, p 0.15; each planner's trials split between 177-180
-# deg and 146-165), so neither was adopted (docs/studies/rom-planner-2026-12-22.md).
+# deg and 146-165), so neither was adopted (docs/studies/rom-planner-2026-12-22.md). The stall itself was the model's:
+# the single subscapularis path, fully active at the top, turned the humerus internally against the posterior
+# capsule; as Seth 2019's three strands (session 11) every trial of seeds 0-9 reaches 173-175 deg of flexion with
+# this planner (docs/studies/subscapularis-strands-2026-12-22.md).
 ROM_SETTLED_SHARE = 0.3  # a stage's settled elevation is the mean over this last share of its hold
 PAPER = {"rom_deg": {"abduction": 180.0, "flexion": 180.0, "extension": 50.0}}
 
