@@ -24,6 +24,7 @@ from shoulder_runtime.control.closed_loop import UnreachableTargetWarning, simul
 from shoulder_runtime.control.metrics import replay
 from shoulder_runtime.control.planner import METHODS, Planner, PlannerConfig, interpolation_weights, load_model
 from shoulder_runtime.experiments import cli as experiments
+from shoulder_runtime.experiments.rhythm import reference as ludewig_reference
 from shoulder_runtime.experiments.jobs import Job, execute
 from shoulder_runtime.model.index import reference_data
 from shoulder_runtime.model.report import report_beside
@@ -247,6 +248,10 @@ def test_experiments_write_every_metric_figure_and_the_report(models: dict[str, 
     assert report.count("scapulothoracic contact keeps the scapula out of the rib cage") == 2  # both conditions have it
     assert report.count("| abduction | 90 deg |") == protocols  # the posture tables' rows of the smoke run's stage
     assert report.count("Each trial's most elevated stage") == protocols  # and every trial's top stage
+    in_vivo = ludewig_reference()  # beside them the scapula's in vivo upward rotation at Ludewig's highest elevation
+    assert report.count("For comparison: in vivo the scapula is rotated upward") == protocols
+    for plane, curves in in_vivo["planes"].items():
+        assert f"{curves['st_upward_rotation'][-1]:.1f} deg in {plane}" in report
     assert f"judged on the `{metrics['rom_deg']['judged_on']}` targets" in report
     figures = sorted(tmp_path.glob("*.png"))
     assert len(figures) >= 8

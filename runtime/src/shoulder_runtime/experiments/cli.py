@@ -272,8 +272,10 @@ def tracking(ctx: Context, runs: Runs) -> dict[str, Any]:
 # on the thorax, and the clavicle's protraction and elevation, which move the GH centre off the centre of the
 # target arc (the arc is drawn around the GH centre at the start).
 ROM_POSTURE_ANGLES = ("gh_elevation", "st_upward_rotation", "sc_protraction", "sc_elevation")
-# What each trial's most elevated stage is made of (rom_deg.<protocol>.<direction>_top): in flexion the trials that
-# stall end with the humerus turned internally and the clavicle protracted (docs/studies/rom-planner-2026-12-22.md).
+# What each trial's most elevated stage is made of (rom_deg.<protocol>.<direction>_top): with the single subscapularis
+# path the flexion trials that stalled ended with the humerus turned internally and the clavicle protracted
+# (docs/studies/rom-planner-2026-12-22.md); with its three strands every trial reaches 173-174 deg, with the scapula
+# turned downward (docs/studies/subscapularis-strands-2026-12-22.md).
 ROM_TOP_POSTURE = ("gh_elevation_deg", "gh_axial_rotation_since_rest_deg", "gh_swing_since_rest_deg",
                    "st_upward_rotation_deg", "sc_protraction_deg")
 

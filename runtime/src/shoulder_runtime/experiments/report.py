@@ -7,6 +7,7 @@ from pathlib import Path
 from typing import Any
 
 from shoulder_runtime.anatomy import isb
+from shoulder_runtime.experiments import rhythm
 from shoulder_runtime.experiments.formatting import missing, p_value, spread
 from shoulder_runtime.experiments.rhythm_report import rhythm_section
 
@@ -125,12 +126,25 @@ def _rom_protocol(protocol: str, m: dict[str, Any]) -> list[str]:
     return [f"### `{protocol}` targets", "", f"Target -> settled elevation per stage (deg), `{protocol}` targets, "
             "trial 1:", "", *stages, "",
             f"Each trial's most elevated stage, `{protocol}` targets (ISB angles in degrees, means over its settled "
-            "window; GH axial rotation since rest + internal, see below):", "", *trials, "",
+            "window; GH axial rotation since rest + internal, see below):", "", *trials, "", top_upward_rotation_note(),
+            "",
             f"What trial 1's most elevated stage is made of, `{protocol}` targets (ISB angles in degrees, means over the "
             "settled window; the last column is the elevation at which the arm points at the target from the GH "
             "centre where it is, what the tracking goal asks for: below the stage's angle when a fixed target "
             "stays behind a GH centre that moved):", "", *posture, "", AXIAL_NOTE, "",
             *_gh_balance(m["gh_balance"], protocol)]
+
+
+def top_upward_rotation_note() -> str:
+    """The scapula's upward rotation in vivo at the highest elevation Ludewig et al. 2009 report, per plane: the
+    cost leaves the girdle's posture free, so a top stage may reach its elevation with the scapula turned the
+    other way, which the ROM alone does not show."""
+    data = rhythm.reference()
+    top = data["humerothoracic_elevation_deg"][-1]
+    values = ", ".join(f"{curves['st_upward_rotation'][-1]:.1f} deg in {plane}" for plane, curves in data["planes"].items())
+    return (f"For comparison: in vivo the scapula is rotated upward {values} at {top:.0f} deg of humerothoracic "
+            "elevation, the highest Ludewig et al. 2009 report (the rhythm experiment's data); a negative ST upward "
+            "rotation above is a scapula turned downward.")
 
 
 def _gh_balance(balance: dict[str, Any], protocol: str) -> list[str]:
