@@ -303,7 +303,8 @@ fn the_paper_forces_spec_reproduces_table_iii() {
     for side in ["r", "l"] {
         for (muscle, emf) in TABLE_III_EMF {
             let name = format!("{muscle}_{side}");
-            // serratus anterior's 40.0 N is split over its three strands with rounding to 1 mN
+            // serratus anterior's 40.0 N and subscapularis's 417.0 N are split over their three strands,
+            // each share rounded to 1 mN
             assert!(
                 (fmax(&estimated, &name) - emf).abs() < 1e-9 * emf.max(1.0) + 1e-6,
                 "{name}: {}",

@@ -475,7 +475,12 @@ fn out_of_range_pennation_side_site_and_mesh_placement_are_refused() {
     );
     check_spec(&mesh, &["mesh pos has a component 4e9 m", "shoulder.yaml:"]);
     let pivot = spec.replace("role: glenohumeral}", "pivot: [0, 9, 0], role: glenohumeral}");
-    check_spec(&pivot, &["joint pivot has a component 9 m", "shoulder.yaml:141:"]);
+    // located at the GH joint's own line of the spec
+    let line = 1 + spec.lines().position(|l| l.contains("role: glenohumeral}")).unwrap();
+    check_spec(
+        &pivot,
+        &["joint pivot has a component 9 m", &format!("shoulder.yaml:{line}:")],
+    );
 }
 
 /// The humeral head sphere is checked against where the GH joint turns (its pivot), not the bone origin:

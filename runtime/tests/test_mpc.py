@@ -24,8 +24,8 @@ from shoulder_runtime.control.closed_loop import UnreachableTargetWarning, simul
 from shoulder_runtime.control.metrics import replay
 from shoulder_runtime.control.planner import METHODS, Planner, PlannerConfig, interpolation_weights, load_model
 from shoulder_runtime.experiments import cli as experiments
-from shoulder_runtime.experiments.rhythm import reference as ludewig_reference
 from shoulder_runtime.experiments.jobs import Job, execute
+from shoulder_runtime.experiments.rhythm import reference as ludewig_reference
 from shoulder_runtime.model.index import reference_data
 from shoulder_runtime.model.report import report_beside
 from shoulder_runtime.model.skeleton import Skeleton, angle_from_down_deg

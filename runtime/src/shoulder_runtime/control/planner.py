@@ -49,8 +49,9 @@ class PlannerConfig:
     2 cores (see `shoulder-mpc --bench`): the gradient planner over a short horizon with one held
     knot, i.e. one activation per muscle over the next 0.12 s (10 rollout steps of 12 ms),
     improved every 8 physics steps (the nominal, one finite-difference rollout per actuator of a side
-    (25 since session 11's subscapularis strands, 23 with session 6's deltoid strands) and 4 line-search
-    rollouts: 18,750 rollout steps per simulated second (17,500 with 23); with session 5's 22 and every 9 steps 15,000, against 16,200 for session 4's
+    (25 since session 11's subscapularis strands, 23 with session 6's deltoid strands) and 4
+    line-search rollouts: 18,750 rollout steps per simulated second (17,500 with 23); with session
+    5's 22 and every 9 steps 15,000, against 16,200 for session 4's
     default, 23,500 for session 3's and 50,000 for the MPPI default of main 364a6cf, 16 samples over
     0.25 s), the rollouts colliding the bones with the rib hull's tangent planes
     (`rollout_tangent_planes`).

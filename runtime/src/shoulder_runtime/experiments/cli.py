@@ -274,8 +274,8 @@ def tracking(ctx: Context, runs: Runs) -> dict[str, Any]:
 ROM_POSTURE_ANGLES = ("gh_elevation", "st_upward_rotation", "sc_protraction", "sc_elevation")
 # What each trial's most elevated stage is made of (rom_deg.<protocol>.<direction>_top): with the single subscapularis
 # path the flexion trials that stalled ended with the humerus turned internally and the clavicle protracted
-# (docs/studies/rom-planner-2026-12-22.md); with its three strands every trial reaches 173-174 deg, with the scapula
-# turned downward (docs/studies/subscapularis-strands-2026-12-22.md).
+# (docs/studies/rom-planner-2026-12-22.md); with its three strands every trial reaches 173-175 deg (seeds 0-9 and
+# the full run), with the scapula turned downward (docs/studies/subscapularis-strands-2026-12-22.md).
 ROM_TOP_POSTURE = ("gh_elevation_deg", "gh_axial_rotation_since_rest_deg", "gh_swing_since_rest_deg",
                    "st_upward_rotation_deg", "sc_protraction_deg")
 

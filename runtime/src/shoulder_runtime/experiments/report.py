@@ -126,8 +126,8 @@ def _rom_protocol(protocol: str, m: dict[str, Any]) -> list[str]:
     return [f"### `{protocol}` targets", "", f"Target -> settled elevation per stage (deg), `{protocol}` targets, "
             "trial 1:", "", *stages, "",
             f"Each trial's most elevated stage, `{protocol}` targets (ISB angles in degrees, means over its settled "
-            "window; GH axial rotation since rest + internal, see below):", "", *trials, "", top_upward_rotation_note(),
-            "",
+            "window; GH axial rotation since rest + internal, see below):", "", *trials, "",
+            _top_upward_rotation_note(), "",
             f"What trial 1's most elevated stage is made of, `{protocol}` targets (ISB angles in degrees, means over the "
             "settled window; the last column is the elevation at which the arm points at the target from the GH "
             "centre where it is, what the tracking goal asks for: below the stage's angle when a fixed target "
@@ -135,7 +135,7 @@ def _rom_protocol(protocol: str, m: dict[str, Any]) -> list[str]:
             *_gh_balance(m["gh_balance"], protocol)]
 
 
-def top_upward_rotation_note() -> str:
+def _top_upward_rotation_note() -> str:
     """The scapula's upward rotation in vivo at the highest elevation Ludewig et al. 2009 report, per plane: the
     cost leaves the girdle's posture free, so a top stage may reach its elevation with the scapula turned the
     other way, which the ROM alone does not show."""
