@@ -388,3 +388,65 @@ def test_abducted_rotation_probe_starts_from_the_abducted_arm() -> None:
     for direction, sign in (("positive", 1.0), ("negative", -1.0)):
         expected = run_probe(guided, "glenohumeral_r", axis, sign, FAST, "passive_muscle")
         assert at_side[direction]["angle_deg"] == pytest.approx(expected.angle_deg, abs=0.05)
+
+
+def _ends_inside_wraps(path: Path) -> list[str]:
+    """Every path end (site next to a sphere or cylinder wrap) on the wrap's own bone that lies inside the wrap: it
+    stays inside in every pose, so the wrap never acts. (An end on another bone, such as a serratus strand's
+    scapular end against its thorax cylinder, comes in and out as the bones move; the spec argues those.)"""
+    model = mujoco.MjModel.from_xml_path(str(path))
+    data = reference_data(model, report_beside(path).reference_key)
+    wraps = (mujoco.mjtWrap.mjWRAP_SPHERE, mujoco.mjtWrap.mjWRAP_CYLINDER)
+    found = []
+    for tendon in range(model.ntendon):
+        first, count = model.tendon_adr[tendon], model.tendon_num[tendon]
+        kinds, objects = model.wrap_type[first:first + count], model.wrap_objid[first:first + count]
+        for k in np.flatnonzero(np.isin(kinds, wraps)):
+            geom = objects[k]
+            local = data.geom_xmat[geom].reshape(3, 3).T
+            for end in (objects[k - 1], objects[k + 1]):  # a wrap always sits between two sites
+                if model.site_bodyid[end] != model.geom_bodyid[geom]:
+                    continue
+                offset = local @ (data.site_xpos[end] - data.geom_xpos[geom])
+                radial = offset if kinds[k] == mujoco.mjtWrap.mjWRAP_SPHERE else offset[:2]
+                if np.linalg.norm(radial) < model.geom_size[geom, 0]:
+                    found.append(f"{model.tendon(tendon).name}: {model.site(end).name} inside {model.geom(geom).name}")
+    return found
+
+
+# Found by the test below when it was written (session 11), not yet fixed: the inferior serratus strand's rib origin
+# lies inside its thorax cylinder, so the strand runs straight in every pose instead of round the chest wall. The
+# test fails once it is fixed, so that this entry goes too.
+KNOWN_DEAD_WRAPS = {f"serratus_anterior_inferior_{side}: serratus_anterior_inferior_origin_{side} inside "
+                    f"thorax_cylinder_inferior_{side}" for side in ("r", "l")}
+
+
+@pytest.mark.parametrize("name", ["shoulder.xml", "shoulder-no-ligaments.xml"])
+def test_no_path_end_lies_inside_its_wrap(name: str) -> None:
+    """MuJoCo skips a wrap whose end lies inside the geom, silently: the path then runs straight through the bone
+    the wrap stands for (session 11's first subscapularis strands, whose insertions lay inside their sphere, ran
+    10-15 mm through the humerus). Only KNOWN_DEAD_WRAPS do."""
+    assert set(_ends_inside_wraps(built(name))) == KNOWN_DEAD_WRAPS
+
+
+def test_an_end_moved_inside_its_wrap_is_found(tmp_path: Path) -> None:
+    """The check above finds an end placed inside its wrap: the first subscapularis strand's insertion moved onto
+    the centre of the sphere it wraps."""
+    path = built("shoulder.xml")
+    model = mujoco.MjModel.from_xml_path(str(path))
+    tendon = model.tendon("subscapularis_superior_r").id
+    first, count = model.tendon_adr[tendon], model.tendon_num[tendon]
+    geom = next(o for t, o in zip(model.wrap_type[first:first + count], model.wrap_objid[first:first + count])
+                if t == mujoco.mjtWrap.mjWRAP_SPHERE)
+    site = model.wrap_objid[first + count - 1]
+    text = path.read_text()
+    name = model.site(site).name
+    start = text.index(f'<site name="{name}"')
+    old = text[start:text.index("/>", start)]
+    value = old.index('pos="') + len('pos="')
+    moved = old[:value] + " ".join(str(float(x)) for x in model.geom_pos[geom]) + old[old.index('"', value):]
+    (tmp_path / path.name).write_text(text.replace(old, moved))
+    (tmp_path / path.with_suffix(".report.json").name).write_text(path.with_suffix(".report.json").read_text())
+    (tmp_path / "meshes").symlink_to(path.parent / "meshes")
+    found = set(_ends_inside_wraps(tmp_path / path.name)) - KNOWN_DEAD_WRAPS
+    assert found == {f"subscapularis_superior_r: {name} inside {model.geom(geom).name}"}
