@@ -11,7 +11,7 @@ first (internal +), then flexion or abduction about the thorax axes (anatomy.fra
 anatomy.moment_arms poses it. In every pose each path (its tendon's wrap points, straight between them)
 is sampled, its first and last 3 mm (the attachments) left out, and a sample is inside a bone when its
 generalized winding number about that bone's mesh exceeds 1/2 (Jacobson et al. 2013, robust on
-imperfect meshes); its depth is its distance to the mesh surface (a dense point grid on the triangles).
+imperfect meshes); its depth is its distance to the mesh surface (contact.bone_surface_points' grid).
 
 Printed per muscle actuator and bone: the deepest sample and its pose, and in how many poses the path
 runs deeper than --limit.
@@ -29,6 +29,7 @@ from scipy.spatial import cKDTree
 
 from shoulder_runtime.anatomy.frames import axis_in_thorax
 from shoulder_runtime.anatomy.moment_arms import GlenohumeralPoser
+from shoulder_runtime.contact import bone_surface_points
 from shoulder_runtime.model.report import report_beside
 
 ELEVATIONS_DEG = range(0, 151, 15)
@@ -36,39 +37,20 @@ AXIAL_DEG = range(-60, 61, 30)
 PLANES = ("flexion_extension", "abduction_adduction")
 ATTACHMENT_M = 0.003  # path length left out at each end
 SAMPLES_PER_SEGMENT = 60
-GRID = 6  # surface points per triangle edge for the depth
-
-
-def bone_triangles(model: mujoco.MjModel, body: int) -> np.ndarray:
-    """(faces, 3, 3) the body's mesh triangles in its own frame."""
-    out = []
-    for g in np.flatnonzero((model.geom_bodyid == body) & (model.geom_type == mujoco.mjtGeom.mjGEOM_MESH)):
-        mesh = model.geom_dataid[g]
-        rot = np.zeros(9)
-        mujoco.mju_quat2Mat(rot, model.geom_quat[g])
-        first, count = model.mesh_vertadr[mesh], model.mesh_vertnum[mesh]
-        vertices = model.mesh_vert[first:first + count] @ rot.reshape(3, 3).T + model.geom_pos[g]
-        faces = model.mesh_face[model.mesh_faceadr[mesh]:model.mesh_faceadr[mesh] + model.mesh_facenum[mesh]]
-        out.append(vertices[faces])
-    return np.concatenate(out)
+GRID = 6  # surface grid intervals per triangle edge for the depth (1 gives the triangles' corners)
 
 
 def winding_numbers(triangles: np.ndarray, points: np.ndarray) -> np.ndarray:
     """Generalized winding number of each point about the triangle soup (Van Oosterom-Strackee solid angles)."""
     a, b, c = (triangles[:, k][None] - points[:, None] for k in range(3))
     la, lb, lc = (np.linalg.norm(x, axis=-1) for x in (a, b, c))
+
     def dot(x: np.ndarray, y: np.ndarray) -> np.ndarray:
         return np.einsum("ijk,ijk->ij", x, y)
 
     numerator = dot(a, np.cross(b, c))
     denominator = la * lb * lc + dot(a, b) * lc + dot(b, c) * la + dot(c, a) * lb
     return np.abs(np.sum(2 * np.arctan2(numerator, denominator), axis=1) / (4 * np.pi))
-
-
-def surface_tree(triangles: np.ndarray) -> cKDTree:
-    weights = [(i / GRID, j / GRID) for i in range(GRID + 1) for j in range(GRID + 1 - i)]
-    return cKDTree(np.concatenate([triangles[:, 0] * (1 - u - v) + triangles[:, 1] * u + triangles[:, 2] * v
-                                   for u, v in weights]))
 
 
 def path_samples(data: mujoco.MjData, tendon: int) -> np.ndarray:
@@ -96,8 +78,12 @@ def main() -> None:
     tendons = [int(model.actuator_trnid[model.actuator(name).id, 0]) for name in muscles]
     side = report.side(label)
     bones = {kind: model.body(side.bone(kind)).id for kind in ("humerus", "scapula")}
-    triangles_of = {kind: bone_triangles(model, body) for kind, body in bones.items()}
-    geometry = {kind: (triangles, surface_tree(triangles)) for kind, triangles in triangles_of.items()}
+    geometry = {}  # bone -> (its triangles, a tree of its surface grid), both in its own frame at the reference
+    for kind, body in bones.items():
+        to_bone = data.xmat[body].reshape(3, 3)
+        triangles = (bone_surface_points(model, data, body, 1) - data.xpos[body]) @ to_bone
+        grid = (bone_surface_points(model, data, body, GRID) - data.xpos[body]) @ to_bone
+        geometry[kind] = (triangles.reshape(-1, 3, 3), cKDTree(grid))
     axial = axis_in_thorax("axial_rotation", poser.lateral)
     depths: dict[tuple[str, str], list[tuple[float, str]]] = {(m, k): [] for m in muscles for k in bones}
     for plane in PLANES:

@@ -390,12 +390,10 @@ def test_abducted_rotation_probe_starts_from_the_abducted_arm() -> None:
         assert at_side[direction]["angle_deg"] == pytest.approx(expected.angle_deg, abs=0.05)
 
 
-def _ends_inside_wraps(path: Path) -> list[str]:
+def _ends_inside_wraps(model: mujoco.MjModel, data: mujoco.MjData) -> list[str]:
     """Every path end (site next to a sphere or cylinder wrap) on the wrap's own bone that lies inside the wrap: it
     stays inside in every pose, so the wrap never acts. (An end on another bone, such as a serratus strand's
     scapular end against its thorax cylinder, comes in and out as the bones move; the spec argues those.)"""
-    model = mujoco.MjModel.from_xml_path(str(path))
-    data = reference_data(model, report_beside(path).reference_key)
     wraps = (mujoco.mjtWrap.mjWRAP_SPHERE, mujoco.mjtWrap.mjWRAP_CYLINDER)
     found = []
     for tendon in range(model.ntendon):
@@ -426,10 +424,12 @@ def test_no_path_end_lies_inside_its_wrap(name: str) -> None:
     """MuJoCo skips a wrap whose end lies inside the geom, silently: the path then runs straight through the bone
     the wrap stands for (session 11's first subscapularis strands, whose insertions lay inside their sphere, ran
     10-15 mm through the humerus). Only KNOWN_DEAD_WRAPS do."""
-    assert set(_ends_inside_wraps(built(name))) == KNOWN_DEAD_WRAPS
+    path = built(name)
+    model = mujoco.MjModel.from_xml_path(str(path))
+    assert set(_ends_inside_wraps(model, reference_data(model, report_beside(path).reference_key))) == KNOWN_DEAD_WRAPS
 
 
-def test_an_end_moved_inside_its_wrap_is_found(tmp_path: Path) -> None:
+def test_an_end_moved_inside_its_wrap_is_found() -> None:
     """The check above finds an end placed inside its wrap: the first subscapularis strand's insertion moved onto
     the centre of the sphere it wraps."""
     path = built("shoulder.xml")
@@ -438,15 +438,10 @@ def test_an_end_moved_inside_its_wrap_is_found(tmp_path: Path) -> None:
     first, count = model.tendon_adr[tendon], model.tendon_num[tendon]
     geom = next(o for t, o in zip(model.wrap_type[first:first + count], model.wrap_objid[first:first + count])
                 if t == mujoco.mjtWrap.mjWRAP_SPHERE)
-    site = model.wrap_objid[first + count - 1]
-    text = path.read_text()
-    name = model.site(site).name
-    start = text.index(f'<site name="{name}"')
-    old = text[start:text.index("/>", start)]
-    value = old.index('pos="') + len('pos="')
-    moved = old[:value] + " ".join(str(float(x)) for x in model.geom_pos[geom]) + old[old.index('"', value):]
-    (tmp_path / path.name).write_text(text.replace(old, moved))
-    (tmp_path / path.with_suffix(".report.json").name).write_text(path.with_suffix(".report.json").read_text())
-    (tmp_path / "meshes").symlink_to(path.parent / "meshes")
-    found = set(_ends_inside_wraps(tmp_path / path.name)) - KNOWN_DEAD_WRAPS
-    assert found == {f"subscapularis_superior_r: {name} inside {model.geom(geom).name}"}
+    insertion = model.site(model.wrap_objid[first + count - 1]).name
+    spec = mujoco.MjSpec.from_file(str(path))
+    spec.site(insertion).pos = model.geom_pos[geom]  # both in the humerus frame
+    moved = spec.compile()
+    data = reference_data(moved, report_beside(path).reference_key)
+    found = set(_ends_inside_wraps(moved, data)) - KNOWN_DEAD_WRAPS
+    assert found == {f"subscapularis_superior_r: {insertion} inside {model.geom(geom).name}"}

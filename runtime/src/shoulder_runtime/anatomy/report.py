@@ -216,9 +216,10 @@ def write_report(out: Path, info: dict, rom: dict, sensitivity: dict | None, ma:
         f"Published values: {ACKLAND_2008['citation']}. Tendon excursion, 8 cadaver upper extremities, "
         "coronal-plane abduction and sagittal-plane flexion; values read at 10/30/60/90/120° from the "
         f"{ACKLAND_2008['data_source']} (figure readings, ±1 mm). Each model muscle (one path, or the mean of its "
-        "strands) is compared with the mean of Ackland's sub-regions (each sub-region listed). We take Ackland's elevation angle as "
-        "the humerus relative to the scapula, i.e. comparable with GH-only rotation (an assumption: see doubts); "
-        "the rhythm rows show what moving the girdle instead does. Values in mm, positive = abductor / flexor.",
+        "strands) is compared with the mean of Ackland's sub-regions (each sub-region listed). We take Ackland's "
+        "elevation angle as the humerus relative to the scapula, i.e. comparable with GH-only rotation (an "
+        "assumption: see doubts); the rhythm rows show what moving the girdle instead does. Values in mm, "
+        "positive = abductor / flexor.",
         "",
         "Key muscles:",
         "",

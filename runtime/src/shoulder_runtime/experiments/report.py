@@ -141,7 +141,8 @@ def _top_upward_rotation_note() -> str:
     other way, which the ROM alone does not show."""
     data = rhythm.reference()
     top = data["humerothoracic_elevation_deg"][-1]
-    values = ", ".join(f"{curves['st_upward_rotation'][-1]:.1f} deg in {plane}" for plane, curves in data["planes"].items())
+    values = ", ".join(f"{curves['st_upward_rotation'][-1]:.1f} deg in {plane}"
+                       for plane, curves in data["planes"].items())
     return (f"For comparison: in vivo the scapula is rotated upward {values} at {top:.0f} deg of humerothoracic "
             "elevation, the highest Ludewig et al. 2009 report (the rhythm experiment's data); a negative ST upward "
             "rotation above is a scapula turned downward.")
